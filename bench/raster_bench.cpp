@@ -1,17 +1,22 @@
 // Rasterizer benchmarks: the grazing ground plane (the DESIGN.md scene llvmpipe draws in about
 // 2.2 ms on two threads) with a trivial uv shader and with trilinear sampling, on 1 and 2
-// threads, and a mesh of many small triangles (setup and binning bound).
+// threads, a mesh of many small triangles (setup and binning bound), and the speed target's
+// scene (scenes/bench/ground_plane.json) through the whole renderer, as `texel render` times it.
 //
-//   texel_bench_micro --benchmark_filter=Raster --benchmark_repetitions=5
+//   texel_bench_micro --benchmark_filter='Raster|RenderBench' --benchmark_repetitions=5
 //                     --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
+
+#include <string>
 
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "framework/mesh/primitives.hpp"
 #include "framework/pipeline/pipeline.hpp"
+#include "framework/render/renderer.hpp"
 #include "framework/sampling/sample_texture.hpp"
 #include "framework/scene/camera.hpp"
+#include "framework/scene/scene_loader.hpp"
 #include "framework/texture/procedural.hpp"
 
 namespace texel {
@@ -125,6 +130,22 @@ void BM_RasterManySmallTriangles(benchmark::State& state) {
   run(state, pass, PipelineOptions{});
 }
 
+// The frame `texel render scenes/bench/ground_plane.json --repeat 50 --threads N` times: 1280x720,
+// an unlit trilinear checker on a grazing plane, about 466k fragments; planning, the target's
+// buffers and the image included.
+void BM_RenderBenchScene(benchmark::State& state) {
+  const Scene scene = load_scene(std::string(TEXEL_SOURCE_DIR) + "/scenes/bench/ground_plane.json");
+  RenderOptions options;
+  options.pipeline.threads = int(state.range(0));
+  Frame frame = render_scene(scene, options);  // builds the pyramid outside the timing
+  for (auto _ : state) {
+    frame = render_scene(scene, options);
+    benchmark::DoNotOptimize(frame.image.pixels.data());
+    benchmark::ClobberMemory();
+  }
+  report(state, frame.stats.passes_ran.back());
+}
+
 #define TEXEL_RASTER_BENCHMARK(name) \
   BENCHMARK(name)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(0.5)
 
@@ -133,6 +154,7 @@ TEXEL_RASTER_BENCHMARK(BM_RasterGroundPlaneUvQuads);
 TEXEL_RASTER_BENCHMARK(BM_RasterGroundPlaneDepthOnly);
 TEXEL_RASTER_BENCHMARK(BM_RasterGroundPlaneTrilinear);
 TEXEL_RASTER_BENCHMARK(BM_RasterManySmallTriangles);
+TEXEL_RASTER_BENCHMARK(BM_RenderBenchScene);
 
 }  // namespace
 }  // namespace texel

@@ -5,6 +5,7 @@
 //                    --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -117,6 +118,28 @@ void Sampling_TrilinearThroughTables(benchmark::State& state) {
   run_samples(state, Sampler{}, plane_subset(), labs);
 }
 
+// The same plane with clamp to edge: the inlined path's general lookups (every wrap pair and
+// filter), beside the repeat-only four-lane lookup that Sampling_Trilinear takes.
+void Sampling_TrilinearClampToEdge(benchmark::State& state) {
+  Sampler sampler;
+  sampler.wrap = {Wrap::ClampToEdge, Wrap::ClampToEdge, vec4(0.0f)};
+  run_samples(state, sampler, plane_subset());
+}
+
+// Every sample magnified (uv derivatives of a tenth of a texel): one bilinear lookup in the
+// base level after the level of detail, as near the camera.
+void Sampling_Magnified(benchmark::State& state) {
+  static const std::vector<PlaneSample> close = [] {
+    std::vector<PlaneSample> out = plane_subset();
+    for (PlaneSample& s : out) {
+      s.duv_dx = vec2(0.1f / 512.0f, 0.0f);
+      s.duv_dy = vec2(0.0f, 0.1f / 512.0f);
+    }
+    return out;
+  }();
+  run_samples(state, Sampler{}, close);
+}
+
 void Sampling_Anisotropic8x(benchmark::State& state) {
   Sampler sampler;
   sampler.max_anisotropy = 8.0f;
@@ -143,6 +166,55 @@ void Sampling_GroundPlaneFrameTrilinear(benchmark::State& state) {
   state.SetItemsProcessed(std::int64_t(state.iterations()) * std::int64_t(end - begin));
 }
 
+// The plane's samples as fragments, for the batch entry point.
+std::vector<Fragment> as_fragments(const std::vector<PlaneSample>& samples) {
+  std::vector<Fragment> out(samples.size());
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    out[i].uv = samples[i].uv;
+    out[i].duv_dx = samples[i].duv_dx;
+    out[i].duv_dy = samples[i].duv_dy;
+  }
+  return out;
+}
+
+// sample_texture_batch over runs of 64 fragments (the rasterizer's longest run), the batched
+// reference sampler, on the samples of Sampling_Trilinear (or every sample of the frame).
+void run_batches(benchmark::State& state, const Sampler& sampler, const std::vector<Fragment>& fragments,
+                 const SamplingLabs& labs = SamplingLabs{}) {
+  constexpr int kRun = 64;
+  const Texture2D& texture = checker_texture();
+  ShadingCounters counters;
+  std::vector<vec4> colors(kRun);
+  for (auto _ : state) {
+    for (std::size_t first = 0; first < fragments.size(); first += kRun) {
+      const int count = int(std::min<std::size_t>(kRun, fragments.size() - first));
+      sample_texture_batch(texture, sampler, fragments.data() + first, count, colors.data(), labs, counters);
+      benchmark::DoNotOptimize(colors.data());
+      benchmark::ClobberMemory();
+    }
+  }
+  state.SetItemsProcessed(std::int64_t(state.iterations()) * std::int64_t(fragments.size()));
+  state.counters["texels/sample"] = double(counters.texels_fetched) / double(counters.texture_samples);
+}
+
+void Sampling_TrilinearBatched(benchmark::State& state) {
+  static const std::vector<Fragment> fragments = as_fragments(plane_subset());
+  run_batches(state, Sampler{}, fragments);
+}
+
+void Sampling_TrilinearClampToEdgeBatched(benchmark::State& state) {
+  static const std::vector<Fragment> fragments = as_fragments(plane_subset());
+  Sampler sampler;
+  sampler.wrap = {Wrap::ClampToEdge, Wrap::ClampToEdge, vec4(0.0f)};
+  run_batches(state, sampler, fragments);
+}
+
+// The whole frame's samples on one thread, batched (compare Sampling_GroundPlaneFrameTrilinear/threads:1).
+void Sampling_GroundPlaneFrameTrilinearBatched(benchmark::State& state) {
+  static const std::vector<Fragment> fragments = as_fragments(ground_plane());
+  run_batches(state, Sampler{}, fragments);
+}
+
 // Levels 1..9 of a 512 x 512 texture with the reference box filter.
 void Sampling_PyramidBuild512(benchmark::State& state) {
   const TextureLevel base = checker_level();
@@ -157,8 +229,13 @@ BENCHMARK(Sampling_LookupBilinear);
 BENCHMARK(Sampling_LookupNearest);
 BENCHMARK(Sampling_Trilinear);
 BENCHMARK(Sampling_TrilinearThroughTables);
+BENCHMARK(Sampling_TrilinearClampToEdge);
+BENCHMARK(Sampling_Magnified);
 BENCHMARK(Sampling_Anisotropic8x);
 BENCHMARK(Sampling_GroundPlaneFrameTrilinear)->Unit(benchmark::kMillisecond)->UseRealTime()->Threads(1)->Threads(2);
+BENCHMARK(Sampling_TrilinearBatched);
+BENCHMARK(Sampling_TrilinearClampToEdgeBatched);
+BENCHMARK(Sampling_GroundPlaneFrameTrilinearBatched)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(Sampling_PyramidBuild512)->Unit(benchmark::kMicrosecond);
 
 }  // namespace

@@ -6,6 +6,8 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cstdio>
+#include <cstdlib>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -67,6 +69,7 @@ GradeContext make_context(const GradeOptions& options, std::vector<Rubric> rubri
   context.test_limits.cpu_seconds = options.cpu_seconds;
   context.test_limits.memory_bytes = std::uint64_t(options.memory_mib) << 20;
   context.work_root = options.work_dir;
+  context.build_cache = options.build_cache;
   context.keep_workspace = options.keep_workspace;
   const int cores = std::max(1, int(std::thread::hardware_concurrency()));
   context.omp_threads = std::max(1, cores / std::max(slots, 1));
@@ -170,6 +173,7 @@ int grade_batch(const GradeOptions& options) {
       for (const std::string& rubric : options.rubrics) args.insert(args.end(), {"--rubric", rubric});
       if (!options.kit.empty()) args.insert(args.end(), {"--kit", options.kit});
       if (!options.work_dir.empty()) args.insert(args.end(), {"--work-dir", options.work_dir});
+      if (!options.build_cache.empty()) args.insert(args.end(), {"--build-cache", options.build_cache});
       std::vector<char*> argv;
       for (std::string& arg : args) argv.push_back(arg.data());
       argv.push_back(nullptr);
@@ -352,6 +356,8 @@ CLI::App* add_grade_command(CLI::App& app, GradeOptions& options) {
   grade->add_option("--cpu", options.cpu_seconds, "CPU seconds per test")->check(CLI::Range(0.1, 3600.0));
   grade->add_option("--memory", options.memory_mib, "Address space per runner, MiB")->check(CLI::Range(64, 1 << 20));
   grade->add_option("--work-dir", options.work_dir, "Where workspaces are made (default: $TMPDIR or /tmp)");
+  grade->add_option("--build-cache", options.build_cache,
+                    "Keep built runners in this folder and reuse them for identical submissions (instructors)");
   grade->add_flag("--keep-workspace", options.keep_workspace, "Keep the workspace (to look at a build)");
   grade->add_option("--kit", options.kit, "The runner kit (default: this build's)");
   grade->add_flag("--quiet", options.quiet, "No progress lines");
@@ -367,7 +373,12 @@ int run_grade_command(const GradeOptions& options, const GradeEnvironment& envir
       std::cerr << "texel grade: the judge runs no student code\n";
       return 2;
     }
-    return run_runner(options.runner_request, options.runner_out);
+    // As a submission's runner does: end here, so no destructor of student code runs after the report.
+    const int code = run_runner(options.runner_request, options.runner_out);
+    std::cout.flush();
+    std::cerr.flush();
+    std::fflush(nullptr);
+    std::_Exit(code);
   }
   if (!options.submission.empty() && !options.batch.empty()) throw InputError("give --submission or --batch, not both");
   if (!options.submission.empty() || !options.batch.empty()) {

@@ -30,8 +30,9 @@ struct GradeOptions {
   std::vector<std::string> rubrics;
   double timeout_seconds = 20.0;
   double cpu_seconds = 10.0;
-  int memory_mib = 2048;
+  int memory_mib = 1024;  // 8x what the reference needs at most (every test passes at 128 MiB)
   std::string work_dir;
+  std::string build_cache;  // keep built runners here and reuse them for identical inputs
   bool keep_workspace = false;
   std::string kit;
   bool quiet = false;

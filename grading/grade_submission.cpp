@@ -1,6 +1,7 @@
 #include "grading/grade_submission.hpp"
 
 #include <fcntl.h>
+#include <signal.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -57,6 +58,15 @@ StudentSide student_side_from_run(const SandboxResult& run, const std::string& o
   }
   if (run.timed_out) {
     side.failure = "your code did not finish within " + seconds_text(limits.wall_seconds) +
+                   " of wall-clock time (an endless loop, a wait that never ends, or a step far slower than it "
+                   "should be?)";
+    return side;
+  }
+  // The CPU time limit ends a busy loop before the wall clock does: SIGXCPU at the soft limit,
+  // SIGKILL at the hard one. Either is a time limit, not a crash.
+  const bool cpu_limit = !run.exited && (run.signal == SIGXCPU || (run.signal == SIGKILL && run.cpu_seconds >= limits.cpu_seconds));
+  if (cpu_limit) {
+    side.failure = "your code did not finish within its CPU time limit of " + seconds_text(limits.cpu_seconds) +
                    " (an endless loop, or a step far slower than it should be?)";
     return side;
   }
@@ -213,7 +223,8 @@ SubmissionResult grade_submission(const std::string& submission_dir, const Runne
     if (std::find(labs.begin(), labs.end(), rubric.lab) == labs.end()) labs.push_back(rubric.lab);
   }
   if (context.progress) context.progress("building " + result.name);
-  const SubmissionBuild build = build_submission(kit, contents, workspace, context.slots, context.build_limits, labs);
+  const SubmissionBuild build = build_submission(kit, contents, workspace, context.slots, context.build_limits, labs,
+                                                     context.build_cache);
   if (context.progress) context.progress("built " + result.name + " in " + seconds_text(build.seconds));
 
   result.tests = run_and_judge(context, workspace, [&](const std::string& lab, std::string& why) -> std::optional<RunnerCommand> {
@@ -235,7 +246,10 @@ SubmissionResult grade_submission(const std::string& submission_dir, const Runne
 
   std::string output = "## Build\n\n" + build.summary + "\n";
   for (const LabBuild& lab : build.labs) {
-    output += "- **" + lab.lab + "**: " + (lab.built ? std::string("built") : "not built: " + lab.why) + "\n";
+    output += "- **" + lab.lab + "**: " +
+              (lab.built ? std::string(lab.from_cache ? "built (the runner of an identical earlier build)" : "built")
+                         : "not built: " + lab.why) +
+              "\n";
   }
   output += "\n## Isolation\n\nYour code ran in: " + context.slots.front().description(context.test_limits) + ".\n";
   result.output = output;

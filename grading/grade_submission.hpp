@@ -35,6 +35,7 @@ struct GradeContext {
   SandboxLimits test_limits;
   BuildLimits build_limits;
   std::string work_root;  // where workspaces are made (empty: the system's temporary folder)
+  std::string build_cache;  // optional: runners kept between gradings (build_submission's cache_dir)
   bool keep_workspace = false;
   int omp_threads = 1;  // OMP_NUM_THREADS of each runner
   std::function<void(const std::string&)> progress;  // optional: one line per step

@@ -1,5 +1,7 @@
 #include "grading/runner.hpp"
 
+#include <cstdio>
+#include <cstdlib>
 #include <exception>
 #include <fstream>
 #include <iostream>
@@ -89,7 +91,11 @@ int runner_main(int argc, char** argv) {
     std::cerr << "usage: " << (argc > 0 ? argv[0] : "runner") << " --request FILE --out FILE\n";
     return kRunnerBadRequest;
   }
-  return run_runner(request_path, output_path);
+  const int code = run_runner(request_path, output_path);
+  std::cout.flush();
+  std::cerr.flush();
+  std::fflush(nullptr);
+  std::_Exit(code);
 }
 
 }  // namespace texel::grading

@@ -19,8 +19,10 @@ struct RunnerRequest {
 std::string request_json(const RunnerRequest& request);
 void write_request_file(const std::string& path, const RunnerRequest& request);
 
-// Exit codes of a runner (anything else is the student's code ending the process).
-inline constexpr int kRunnerWroteReport = 0;
+// Exit codes of a runner (anything else is the student's code ending the process). Success is
+// not 0, so a submission that calls exit(0) in the middle of a test is told apart from a runner
+// that finished (the judge still reads the file strictly: exiting with this code gains nothing).
+inline constexpr int kRunnerWroteReport = 83;
 inline constexpr int kRunnerBadRequest = 64;
 inline constexpr int kRunnerUnknownTest = 65;
 inline constexpr int kRunnerCannotWrite = 66;
@@ -29,7 +31,9 @@ inline constexpr int kRunnerCannotWrite = 66;
 // `output_path`. Returns the exit code.
 int run_runner(const std::string& request_path, const std::string& output_path);
 
-// main() of a runner executable: `RUNNER --request FILE --out FILE`.
+// main() of a runner executable: `RUNNER --request FILE --out FILE`. Ends the process itself
+// (std::_Exit after flushing), so no student static destructor or atexit handler runs after
+// the report was written.
 int runner_main(int argc, char** argv);
 
 }  // namespace texel::grading

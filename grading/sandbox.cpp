@@ -6,6 +6,7 @@
 #include <pwd.h>
 #include <sched.h>
 #include <signal.h>
+#include <sys/file.h>
 #include <sys/prctl.h>
 #include <sys/resource.h>
 #include <sys/stat.h>
@@ -18,7 +19,10 @@
 #include <cmath>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
+#include <initializer_list>
 #include <stdexcept>
+#include <string_view>
 
 namespace texel::grading {
 
@@ -63,10 +67,21 @@ const char* signal_name(int signal) {
   }
 }
 
+// Text from pieces, appended into one string sized once. Chains of std::string operator+ made
+// GCC 12 report a -Wrestrict false positive here at -O3; appending has no temporaries to alias.
+std::string join(std::initializer_list<std::string_view> pieces) {
+  std::size_t size = 0;
+  for (const std::string_view piece : pieces) size += piece.size();
+  std::string text;
+  text.reserve(size);
+  for (const std::string_view piece : pieces) text.append(piece);
+  return text;
+}
+
 std::string format_bytes(std::uint64_t bytes) {
-  if (bytes >= (1ull << 30) && bytes % (1ull << 30) == 0) return std::to_string(bytes >> 30) + " GiB";
-  if (bytes >= (1ull << 20)) return std::to_string(bytes >> 20) + " MiB";
-  return std::to_string(bytes) + " bytes";
+  if (bytes >= (1ull << 30) && bytes % (1ull << 30) == 0) return join({std::to_string(bytes >> 30), " GiB"});
+  if (bytes >= (1ull << 20)) return join({std::to_string(bytes >> 20), " MiB"});
+  return join({std::to_string(bytes), " bytes"});
 }
 
 std::string format_seconds(double seconds) {
@@ -78,17 +93,19 @@ std::string format_seconds(double seconds) {
 }  // namespace
 
 std::string SandboxResult::describe(const SandboxLimits& limits) const {
-  if (!launched) return "could not be started: " + launch_error;
-  if (timed_out) return "was stopped after " + format_seconds(limits.wall_seconds) + " (wall-clock limit)";
+  if (!launched) return join({"could not be started: ", launch_error});
+  if (timed_out) return join({"was stopped after ", format_seconds(limits.wall_seconds), " (wall-clock limit)"});
   if (exited) {
     if (exit_code == kSetupFailed) return "could not be started (sandbox setup failed)";
     if (exit_code == kExecFailed) return "could not be started (exec failed)";
-    return "ended with exit code " + std::to_string(exit_code);
+    return join({"ended with exit code ", std::to_string(exit_code)});
   }
   const char* name = signal_name(signal);
-  std::string text = "was killed by " + (name ? std::string(name) : "signal " + std::to_string(signal));
+  std::string text = name ? join({"was killed by ", name}) : join({"was killed by signal ", std::to_string(signal)});
   if (signal == SIGKILL && cpu_seconds >= limits.cpu_seconds) text += " at the CPU time limit";
-  if (signal == SIGKILL && cpu_seconds < limits.cpu_seconds) text += " (perhaps the memory limit of " + format_bytes(limits.memory_bytes) + ")";
+  if (signal == SIGKILL && cpu_seconds < limits.cpu_seconds) {
+    text.append(" (perhaps the memory limit of ").append(format_bytes(limits.memory_bytes)).append(")");
+  }
   return text;
 }
 
@@ -96,14 +113,30 @@ Sandbox Sandbox::create(const std::string& level, int slot) {
   Sandbox sandbox;
   if (level == "none") return sandbox;
   if (level != "auto" && level != "bubblewrap" && level != "limits") {
-    throw std::runtime_error("unknown sandbox level \"" + level + "\" (auto, bubblewrap, limits or none)");
+    throw std::runtime_error(join({"unknown sandbox level \"", level, "\" (auto, bubblewrap, limits or none)"}));
   }
   if (::geteuid() == 0) {
     sandbox.switch_user_ = true;
-    uid_t uid = kFirstSandboxUid + uid_t(std::max(slot, 0));
-    while (::getpwuid(uid) != nullptr) uid += 1000;  // a user of that id exists: not ours to use
-    sandbox.uid_ = uid;
-    sandbox.gid_ = gid_t(uid);
+    const std::string lock_folder = "/tmp/texel-sandbox-uids";
+    ::mkdir(lock_folder.c_str(), 0755);
+    for (uid_t uid = kFirstSandboxUid + uid_t(std::max(slot, 0));; ++uid) {
+      if (uid > kFirstSandboxUid + 4000) throw std::runtime_error("no free user id for a sandbox");
+      if (::getpwuid(uid) != nullptr) continue;  // a user of that id exists: not ours to use
+      const std::string lock = join({lock_folder, "/", std::to_string(uid), ".lock"});
+      const int fd = ::open(lock.c_str(), O_RDWR | O_CREAT | O_CLOEXEC | O_NOFOLLOW, 0600);
+      if (fd < 0) continue;
+      if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
+        ::close(fd);
+        continue;
+      }
+      sandbox.uid_lock_ = std::shared_ptr<int>(new int(fd), [](int* held) {
+        ::close(*held);
+        delete held;
+      });
+      sandbox.uid_ = uid;
+      sandbox.gid_ = gid_t(uid);
+      break;
+    }
   } else {
     sandbox.uid_ = ::geteuid();
     sandbox.gid_ = ::getegid();
@@ -126,16 +159,16 @@ Sandbox Sandbox::create(const std::string& level, int slot) {
   if (!sandbox.bwrap_path_.empty()) {
     Sandbox probe = sandbox;
     probe.level_ = SandboxLevel::Bubblewrap;
-    SandboxJob job;
-    job.argv = {"/bin/sh", "-c", "exit 0"};
-    job.working_directory = "/";
+    // Built whole, not assigned member by member: assigning "/" to the string here is what
+    // made GCC 12 report a -Wrestrict false positive (the inlined _M_replace) at -O3.
+    const SandboxJob job{{"/bin/sh", "-c", "exit 0"}, {}, std::string("/"), {}, {}};
     SandboxLimits limits;
     limits.wall_seconds = 10.0;
     const SandboxResult result = probe.run(job, limits);
     if (result.succeeded()) return probe;
     if (level == "bubblewrap") {
-      throw std::runtime_error("bubblewrap is installed but cannot create a sandbox here: " + result.describe(limits) +
-                               (result.log.empty() ? "" : ": " + printable_log(result.log, 300)));
+      throw std::runtime_error(join({"bubblewrap is installed but cannot create a sandbox here: ", result.describe(limits),
+                                     result.log.empty() ? "" : ": ", printable_log(result.log, 300)}));
     }
   } else if (level == "bubblewrap") {
     throw std::runtime_error("bubblewrap (bwrap) is not installed; apt-get install bubblewrap");
@@ -181,7 +214,7 @@ SandboxResult Sandbox::run(const SandboxJob& job, const SandboxLimits& limits) c
   std::vector<std::string> args = level_ == SandboxLevel::Bubblewrap ? bubblewrap_argv(job, limits) : job.argv;
   std::vector<std::string> environment_strings;
   if (level_ != SandboxLevel::Bubblewrap) {
-    for (const auto& [name, value] : job.environment) environment_strings.push_back(name + "=" + value);
+    for (const auto& [name, value] : job.environment) environment_strings.push_back(join({name, "=", value}));
   } else {
     environment_strings.push_back("PATH=/usr/bin:/bin");
   }
@@ -195,13 +228,13 @@ SandboxResult Sandbox::run(const SandboxJob& job, const SandboxLimits& limits) c
 
   int pipe_fds[2];
   if (::pipe2(pipe_fds, O_CLOEXEC) != 0) {
-    result.launch_error = std::string("pipe: ") + std::strerror(errno);
+    result.launch_error = join({"pipe: ", std::strerror(errno)});
     return result;
   }
   const auto start = std::chrono::steady_clock::now();
   const pid_t pid = ::fork();
   if (pid < 0) {
-    result.launch_error = std::string("fork: ") + std::strerror(errno);
+    result.launch_error = join({"fork: ", std::strerror(errno)});
     ::close(pipe_fds[0]);
     ::close(pipe_fds[1]);
     return result;
@@ -326,7 +359,13 @@ int count_processes_of(uid_t uid) {
     const std::string name = entry.path().filename().string();
     if (name.empty() || !std::isdigit(static_cast<unsigned char>(name[0]))) continue;
     struct stat info {};
-    if (::stat(entry.path().c_str(), &info) == 0 && info.st_uid == uid) ++count;
+    if (::stat(entry.path().c_str(), &info) != 0 || info.st_uid != uid) continue;
+    // A zombie is dead already (only its parent has not collected it yet).
+    std::ifstream stat_file(entry.path() / "stat");
+    std::string text((std::istreambuf_iterator<char>(stat_file)), std::istreambuf_iterator<char>());
+    const auto paren = text.rfind(')');
+    const char state = paren != std::string::npos && paren + 2 < text.size() ? text[paren + 2] : '?';
+    if (state != 'Z' && state != 'X') ++count;
   }
   return count;
 }
@@ -334,7 +373,7 @@ int count_processes_of(uid_t uid) {
 void Sandbox::hand_over(const std::string& path) const {
   if (switch_user_) {
     if (::lchown(path.c_str(), uid_, gid_) != 0) {
-      throw std::runtime_error("cannot hand " + path + " to the sandbox user: " + std::strerror(errno));
+      throw std::runtime_error(join({"cannot hand ", path, " to the sandbox user: ", std::strerror(errno)}));
     }
   }
 }
@@ -343,24 +382,29 @@ std::string Sandbox::description(const SandboxLimits& limits) const {
   std::string text;
   switch (level_) {
     case SandboxLevel::Bubblewrap:
-      text = "bubblewrap sandbox: no network, private PID/IPC/UTS/mount namespaces, system and inputs "
-             "read-only, writable only its scratch folder (tmpfs, " + format_bytes(limits.scratch_bytes) +
-             ") and the files given to it";
+      text = join({"bubblewrap sandbox: no network, private PID/IPC/UTS/mount namespaces, system and inputs "
+                   "read-only, writable only its scratch folder (tmpfs, ",
+                   format_bytes(limits.scratch_bytes), ") and the files given to it"});
       break;
     case SandboxLevel::Limits:
-      text = std::string("resource limits only (bubblewrap unavailable): ") +
-             (network_namespace_ ? "no network (network namespace)" : "NETWORK NOT ISOLATED") +
-             ", file system NOT read-only (the program can read what its user can read)";
+      text = join({"resource limits only (bubblewrap unavailable): ",
+                   network_namespace_ ? "no network (network namespace)" : "NETWORK NOT ISOLATED",
+                   ", file system NOT read-only (the program can read what its user can read)"});
       break;
     case SandboxLevel::None:
       return "no isolation (the program runs as you, without limits)";
   }
-  text += switch_user_ ? "; runs as unprivileged uid " + std::to_string(uid_) : "; runs as the current user";
-  text += "; limits: CPU " + format_seconds(limits.cpu_seconds) + ", wall clock " + format_seconds(limits.wall_seconds) +
-          ", memory (address space) " + format_bytes(limits.memory_bytes) + ", file size " +
-          format_bytes(limits.file_bytes) + ", " +
-          (switch_user_ ? std::to_string(limits.processes) + " processes" : std::string("processes not limited")) +
-          ", " + std::to_string(limits.open_files) + " open files, output kept " + format_bytes(limits.log_bytes);
+  if (switch_user_) {
+    text.append("; runs as unprivileged uid ").append(std::to_string(uid_));
+  } else {
+    text.append("; runs as the current user");
+  }
+  const std::string processes =
+      switch_user_ ? join({std::to_string(limits.processes), " processes"}) : std::string("processes not limited");
+  text.append(join({"; limits: CPU ", format_seconds(limits.cpu_seconds), ", wall clock ",
+                    format_seconds(limits.wall_seconds), ", memory (address space) ", format_bytes(limits.memory_bytes),
+                    ", file size ", format_bytes(limits.file_bytes), ", ", processes, ", ",
+                    std::to_string(limits.open_files), " open files, output kept ", format_bytes(limits.log_bytes)}));
   return text;
 }
 

@@ -19,6 +19,7 @@
 
 #include <cstdint>
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -70,9 +71,11 @@ struct SandboxResult {
 
 class Sandbox {
  public:
-  // level: "auto", "bubblewrap", "limits" or "none". `slot` (0, 1, ...) picks this sandbox's user
-  // id when running as root, so parallel jobs never share a process count. Throws
-  // std::runtime_error if the level asked for is not available.
+  // level: "auto", "bubblewrap", "limits" or "none". When running as root, the sandbox takes a
+  // user id of its own, the first free one from 61000 + `slot` on (free: no such user exists and
+  // no other sandbox on the machine holds its lock file), and keeps it while any copy of it
+  // lives, so no two sandboxes ever share a process count or kill each other's leftovers.
+  // Throws std::runtime_error if the level asked for is not available.
   static Sandbox create(const std::string& level, int slot);
 
   SandboxResult run(const SandboxJob& job, const SandboxLimits& limits) const;
@@ -92,12 +95,13 @@ class Sandbox {
   gid_t gid_ = 0;
   bool network_namespace_ = false;  // limits level: whether unshare(CLONE_NEWNET) is possible
   std::string bwrap_path_;
+  std::shared_ptr<int> uid_lock_;  // the open lock file that reserves uid_ (closed with the last copy)
 
   std::vector<std::string> bubblewrap_argv(const SandboxJob& job, const SandboxLimits& limits) const;
   void kill_leftovers() const;
 };
 
-// The processes of user `uid` now (from /proc).
+// The live processes of user `uid` now (from /proc; zombies are not counted).
 int count_processes_of(uid_t uid);
 
 // Strips what a terminal or Markdown would misread from captured output (control bytes,

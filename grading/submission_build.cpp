@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <atomic>
 #include <chrono>
 #include <cstdlib>
@@ -142,7 +143,122 @@ std::map<std::string, std::string> build_environment() {
   return {{"PATH", "/usr/bin:/bin"}, {"LANG", "C"}, {"LC_ALL", "C"}, {"TMPDIR", "/tmp"}, {"HOME", "/tmp"}};
 }
 
+bool is_build_folder(const fs::path& folder) {
+  const std::string name = folder.filename().string();
+  std::error_code error;
+  const bool build_name = name == "build" || name.rfind("build-", 0) == 0 || name.rfind("build_", 0) == 0 ||
+                          name.rfind("cmake-build-", 0) == 0 || name == "CMakeFiles";
+  return name.empty() || name.front() == '.' || build_name || fs::exists(folder / "CMakeCache.txt", error);
+}
+
+// FNV-1a, 64 bits: a stable hash (std::hash is not the same from one build to the next).
+struct StableHash {
+  std::uint64_t value = 14695981039346656037ull;
+  void add(const void* data, std::size_t size) {
+    const auto* bytes = static_cast<const unsigned char*>(data);
+    for (std::size_t k = 0; k < size; ++k) {
+      value ^= bytes[k];
+      value *= 1099511628211ull;
+    }
+  }
+  void add(const std::string& text) {
+    add(text.data(), text.size());
+    add("\0", 1);
+  }
+  void add_number(std::uint64_t number) { add(&number, sizeof(number)); }
+  std::string hex() const {
+    char text[17];
+    std::snprintf(text, sizeof(text), "%016llx", static_cast<unsigned long long>(value));
+    return text;
+  }
+};
+
+void add_file_stamp(StableHash& hash, const std::string& path) {
+  hash.add(path);
+  struct stat info {};
+  if (::stat(path.c_str(), &info) != 0) {
+    hash.add("missing");
+    return;
+  }
+  hash.add_number(std::uint64_t(info.st_size));
+  hash.add_number(std::uint64_t(info.st_mtim.tv_sec));
+  hash.add_number(std::uint64_t(info.st_mtim.tv_nsec));
+}
+
+void copy_executable(const fs::path& from, const fs::path& to) {
+  fs::create_directories(to.parent_path());
+  fs::copy_file(from, to, fs::copy_options::overwrite_existing);
+  fs::permissions(to, fs::perms(0755));
+}
+
 }  // namespace
+
+std::size_t copy_pristine_tree(const std::string& source_dir, const std::vector<std::string>& folders,
+                               const std::string& destination) {
+  std::size_t copied = 0;
+  for (const std::string& folder : folders) {
+    const fs::path root = fs::path(source_dir) / folder;
+    std::error_code error;
+    if (!fs::is_directory(fs::symlink_status(root, error))) {
+      throw std::runtime_error("the pristine tree needs the folder " + root.string() + ", which is missing");
+    }
+    // Walked by hand, so a build folder is never entered and one odd entry stops nothing.
+    std::vector<fs::path> pending{root};
+    while (!pending.empty()) {
+      const fs::path current = pending.back();
+      pending.pop_back();
+      fs::directory_iterator it(current, error);
+      if (error) throw std::runtime_error("cannot list " + current.string() + ": " + error.message());
+      for (const fs::directory_iterator end; it != end; it.increment(error)) {
+        if (error) throw std::runtime_error("cannot list " + current.string() + ": " + error.message());
+        const fs::path path = it->path();
+        const fs::file_status status = it->symlink_status(error);
+        if (error) continue;  // vanished since it was listed
+        if (fs::is_directory(status)) {
+          if (!is_build_folder(path)) pending.push_back(path);
+          continue;
+        }
+        if (!fs::is_regular_file(status) || !has_source_extension(path)) continue;
+        const fs::path target = fs::path(destination) / fs::relative(path, source_dir);
+        fs::create_directories(target.parent_path());
+        std::error_code copy_error;
+        fs::copy_file(path, target, fs::copy_options::overwrite_existing, copy_error);
+        if (copy_error) {
+          std::error_code gone;
+          if (!fs::exists(fs::symlink_status(path, gone))) continue;  // removed while we copied
+          throw std::runtime_error("cannot copy " + path.string() + " into the pristine tree: " + copy_error.message());
+        }
+        ++copied;
+      }
+    }
+  }
+  return copied;
+}
+
+std::string runner_cache_key(const RunnerKit& kit, const KitLab& lab, const std::string& tree) {
+  StableHash hash;
+  hash.add("texel runner cache 1");
+  hash.add(lab.name);
+  hash.add(read_file_bytes(kit.path));
+  hash.add(kit.compiler);
+  add_file_stamp(hash, kit.compiler);
+  for (const std::string& flag : kit.compile_flags) hash.add(flag);
+  for (const std::string& flag : kit.link_flags) hash.add(flag);
+  for (const std::string& object : lab.objects) add_file_stamp(hash, object);
+  for (const std::string& library : lab.libraries) add_file_stamp(hash, library);
+  std::vector<std::string> files;
+  std::error_code error;
+  for (fs::recursive_directory_iterator it(tree, error), end; !error && it != end; it.increment(error)) {
+    if (it->is_regular_file() && !it->is_symlink()) files.push_back(fs::relative(it->path(), tree).generic_string());
+  }
+  if (error) throw std::runtime_error("cannot list " + tree + ": " + error.message());
+  std::sort(files.begin(), files.end());
+  for (const std::string& file : files) {
+    hash.add(file);
+    hash.add(read_file_bytes((fs::path(tree) / file).string()));
+  }
+  return lab.name + "-" + hash.hex();
+}
 
 BuildLimits::BuildLimits() {
   compile.cpu_seconds = 120.0;
@@ -241,7 +357,7 @@ SubmissionContents find_submission_files(const std::string& submission_dir, cons
 
 SubmissionBuild build_submission(const RunnerKit& kit, const SubmissionContents& contents, const std::string& workspace,
                                  const std::vector<Sandbox>& sandboxes, const BuildLimits& limits,
-                                 const std::vector<std::string>& labs) {
+                                 const std::vector<std::string>& labs, const std::string& cache_dir) {
   if (sandboxes.empty()) throw std::invalid_argument("build_submission: no sandbox");
   const Sandbox& sandbox = sandboxes.front();
   const auto start = std::chrono::steady_clock::now();
@@ -251,9 +367,7 @@ SubmissionBuild build_submission(const RunnerKit& kit, const SubmissionContents&
 
   // The pristine student-visible tree, then the submission's files over it.
   fs::create_directories(tree);
-  for (const std::string& folder : kit.visible_folders) {
-    fs::copy(fs::path(kit.source_dir) / folder, tree / folder, fs::copy_options::recursive | fs::copy_options::skip_symlinks);
-  }
+  copy_pristine_tree(kit.source_dir, kit.visible_folders, tree.string());
   for (const SubmissionFile& file : contents.files) write_file_bytes(tree / file.relative, read_file_bytes(file.source));
   make_world_readable(work);
 
@@ -293,6 +407,22 @@ SubmissionBuild build_submission(const RunnerKit& kit, const SubmissionContents&
                   ", so this lab was not built";
       build.labs.push_back(entry);
       continue;
+    }
+    if (!cache_dir.empty()) {
+      const fs::path cached = fs::path(cache_dir) / runner_cache_key(kit, lab, tree.string());
+      std::error_code error;
+      if (fs::is_regular_file(fs::symlink_status(cached / "runner", error))) {
+        const fs::path runner = work / "bin" / lab.name / "runner";
+        copy_executable(cached / "runner", runner);
+        fs::permissions(runner.parent_path(), fs::perms(0755));
+        entry.built = true;
+        entry.from_cache = true;
+        entry.runner = runner.string();
+        const std::string messages = read_file_bytes((cached / "messages.md").string());
+        if (!messages.empty()) summary << "\n**" << entry.lab << "**: " << messages;
+        build.labs.push_back(entry);
+        continue;
+      }
     }
     const fs::path objects = work / "obj" / lab.name;
     fs::create_directories(objects);
@@ -420,6 +550,18 @@ SubmissionBuild build_submission(const RunnerKit& kit, const SubmissionContents&
     entry.built = true;
     entry.runner = runner;
     if (!messages.empty()) summary << "\n**" << entry.lab << "**: " << messages;
+    if (!cache_dir.empty()) {
+      // Written under a temporary name and renamed: a concurrent judge sees all of it or nothing.
+      const fs::path final_folder = fs::path(cache_dir) / runner_cache_key(kit, lab, tree.string());
+      const fs::path staging = fs::path(cache_dir) / (final_folder.filename().string() + ".part-" + std::to_string(::getpid()));
+      std::error_code error;
+      fs::create_directories(cache_dir, error);
+      fs::remove_all(staging, error);
+      copy_executable(runner, staging / "runner");
+      write_file_bytes(staging / "messages.md", messages);
+      fs::rename(staging, final_folder, error);
+      if (error) fs::remove_all(staging, error);  // another judge stored the same build first
+    }
   }
   build.summary = summary.str();
   build.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -5,6 +5,8 @@
 // for references to what they may not call, and linked into one runner per lab with the
 // prebuilt objects of the runner kit. A lab whose files do not compile gets no runner and its
 // tests are failed with the compiler's messages; the other labs are graded as usual.
+#include <cstddef>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -40,6 +42,7 @@ struct LabBuild {
   std::string lab;
   bool submitted = false;  // the submission had files for this lab
   bool built = false;
+  bool from_cache = false;  // the runner was a copy of an earlier build of the very same inputs
   std::string runner;      // the runner executable, when built
   std::string why;         // Markdown, when not built: the compiler's messages or what was refused
 };
@@ -57,10 +60,28 @@ struct BuildLimits {
   BuildLimits();
 };
 
+// The pristine tree a submission is laid over: from each of `folders` of `source_dir` (the
+// instructors' tree), only the C++ sources and headers (what a compiler may read), copied file
+// by file into `destination`. Build folders (with a CMakeCache.txt, or named build, build-*,
+// build_*, cmake-build-* or CMakeFiles) and
+// hidden folders are never entered; symbolic links, devices and other odd files are skipped; a
+// file that vanishes while it is copied (someone editing the tree) is skipped. Anything else that
+// cannot be read throws std::runtime_error naming the file. Returns the number of files copied.
+std::size_t copy_pristine_tree(const std::string& source_dir, const std::vector<std::string>& folders,
+                               const std::string& destination);
+
+// A key for one lab's runner: every byte of `tree` (the pristine copy with the submission laid
+// over it), the kit file, the compiler and its flags, and the size and time of every prebuilt
+// object and library the lab's runner is linked from. Equal keys mean the same runner.
+std::string runner_cache_key(const RunnerKit& kit, const KitLab& lab, const std::string& tree);
+
 // Builds the runners of `labs` (all of the kit's when empty) in `workspace` (an empty folder),
 // one compiler run per sandbox at a time (each sandbox has a user id of its own).
+// `cache_dir` (optional, a folder only the grader writes): built runners are kept there under
+// runner_cache_key, and a lab whose key is there already is not built again (batch runs of the
+// same submissions, re-grading after a rubric change). Failed builds are never cached.
 SubmissionBuild build_submission(const RunnerKit& kit, const SubmissionContents& contents, const std::string& workspace,
                                  const std::vector<Sandbox>& sandboxes, const BuildLimits& limits,
-                                 const std::vector<std::string>& labs = {});
+                                 const std::vector<std::string>& labs = {}, const std::string& cache_dir = {});
 
 }  // namespace texel::grading

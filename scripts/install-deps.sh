@@ -9,7 +9,9 @@ packages=(
   libglm-dev libstb-dev nlohmann-json3-dev libcli11-dev libtinyobjloader-dev
   libimgui-dev libglfw3-dev libgl-dev libegl-dev libgl1-mesa-dri libegl1-mesa-dev
   xvfb xauth
-  clang libclang-rt-14-dev libomp-dev
+  # the fuzz preset and scripts/fuzz.sh: clang with libFuzzer and the sanitizer runtimes;
+  # llvm for llvm-symbolizer (file:line in sanitizer reports)
+  clang libclang-rt-14-dev llvm libomp-dev
   bubblewrap
 )
 

@@ -31,26 +31,26 @@ endfunction()
 
 # The knobs on the grazing ground plane: none, nearest-level, trilinear, 4x and 16x anisotropic.
 foreach(variant none nearest trilinear aniso4 aniso16)
-  mipmap_figure(OUTPUT mipmap_ground_${variant}.png SCENE ground_${variant}.json TOOL texel ARGS render)
+  mipmap_figure(OUTPUT 03_mipmap_ground_${variant}.png SCENE ground_${variant}.json TOOL texel ARGS render)
 endforeach()
 # The scenes of the steps, in color.
-mipmap_figure(OUTPUT mipmap_pyramid_levels.png SCENE pyramid_levels.json TOOL texel ARGS render)
-mipmap_figure(OUTPUT mipmap_oblique_quad.png SCENE oblique_quad.json TOOL texel ARGS render)
+mipmap_figure(OUTPUT 03_mipmap_pyramid_levels.png SCENE pyramid_levels.json TOOL texel ARGS render)
+mipmap_figure(OUTPUT 03_mipmap_oblique_quad.png SCENE oblique_quad.json TOOL texel ARGS render)
 # The pyramid of a 90 x 60 texture, enlarged and at true size.
-mipmap_figure(OUTPUT mipmap_pyramid_same_size.png SCENE pyramid_levels.json
+mipmap_figure(OUTPUT 03_mipmap_pyramid_same_size.png SCENE pyramid_levels.json
               TOOL mipmap_pyramid_figure ARGS --layout same --size 120)
-mipmap_figure(OUTPUT mipmap_pyramid_true_size.png SCENE pyramid_levels.json
+mipmap_figure(OUTPUT 03_mipmap_pyramid_true_size.png SCENE pyramid_levels.json
               TOOL mipmap_pyramid_figure ARGS --layout true --size 180)
 # lambda as false color: the oblique quad, the bias and clamps, the ground plane; the levels
 # the ground plane reads (nearest and trilinear) and its anisotropic probe counts.
-mipmap_figure(OUTPUT mipmap_lambda_oblique_quad.png SCENE oblique_quad.json TOOL mipmap_lod_figure)
-mipmap_figure(OUTPUT mipmap_lambda_bias_clamps.png SCENE lod_bias_clamps.json TOOL mipmap_lod_figure)
-mipmap_figure(OUTPUT mipmap_lambda_ground.png SCENE ground_trilinear.json TOOL mipmap_lod_figure)
-mipmap_figure(OUTPUT mipmap_level_ground_nearest.png SCENE ground_nearest.json
+mipmap_figure(OUTPUT 03_mipmap_lambda_oblique_quad.png SCENE oblique_quad.json TOOL mipmap_lod_figure)
+mipmap_figure(OUTPUT 03_mipmap_lambda_bias_clamps.png SCENE lod_bias_clamps.json TOOL mipmap_lod_figure)
+mipmap_figure(OUTPUT 03_mipmap_lambda_ground.png SCENE ground_trilinear.json TOOL mipmap_lod_figure)
+mipmap_figure(OUTPUT 03_mipmap_level_ground_nearest.png SCENE ground_nearest.json
               TOOL mipmap_lod_figure ARGS --quantity level --max 8)
-mipmap_figure(OUTPUT mipmap_level_ground_trilinear.png SCENE ground_trilinear.json
+mipmap_figure(OUTPUT 03_mipmap_level_ground_trilinear.png SCENE ground_trilinear.json
               TOOL mipmap_lod_figure ARGS --quantity level --max 8)
-mipmap_figure(OUTPUT mipmap_probes_ground_aniso16.png SCENE ground_aniso16.json
+mipmap_figure(OUTPUT 03_mipmap_probes_ground_aniso16.png SCENE ground_aniso16.json
               TOOL mipmap_lod_figure ARGS --quantity probes)
 
 add_custom_target(slides_mipmap DEPENDS ${mipmap_figures})

@@ -14,6 +14,7 @@
 // off the UI thread), panes (layout, zoom, mouse), difference (metrics), buffer_views and
 // color_scales (false color), inspector / inspector_data, side_panel, gl_texture, screenshot,
 // camera_control, view_transform, scene_catalog, timing_report, viewer_options.
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -75,6 +76,10 @@ void apply_lab_flags(AppState& state, const std::vector<std::string>& labs) {
       apply_lab_choice(check, assignment);  // the framework's own validation and message
     } catch (const std::exception& error) {
       note_error(state, error.what());
+      continue;
+    }
+    if (name != "all" && std::find(names.begin(), names.end(), name) == names.end()) {
+      note_error(state, "--lab " + assignment + ": the viewer chooses whole labs (use texel render for one step)");
       continue;
     }
     const LabImpl impl = impl_text == "student" ? LabImpl::Student : LabImpl::Reference;

@@ -11,7 +11,7 @@ namespace texel::app {
 namespace {
 
 constexpr double kWidth = 860, kHeight = 540;
-constexpr double kLeft = 90, kRight = 230, kTop = 84, kBottom = 70;
+constexpr double kLeft = 90, kRight = 230, kTop = 96, kBottom = 70;
 constexpr double kPlotW = kWidth - kLeft - kRight, kPlotH = kHeight - kTop - kBottom;
 
 std::string escape(const std::string& text) {

@@ -50,7 +50,7 @@ void add_render_command(CLI::App& app, RenderCommandOptions& options) {
       ->check(CLI::Range(1, 16384));
   render->add_option("--height", options.height, "Output height in pixels (default: the scene's)")
       ->check(CLI::Range(1, 16384));
-  render->add_option("--lab", options.lab_choices, "Which body a lab runs: NAME=student|reference (repeatable)")
+  render->add_option("--lab", options.lab_choices, "Which body runs: NAME=student|reference, NAME a lab, a step (L01.1) or all (repeatable)")
       ->type_name("NAME=IMPL");
   render->add_option("--threads", options.threads, "Worker threads (0: all cores)")->check(CLI::Range(0, 1024));
   render->add_option("--repeat", options.repeat, "Render N times and print the median frame time in ms")
@@ -75,7 +75,7 @@ int run_render_command(const RenderCommandOptions& options) {
   std::vector<double> frame_ms;
   Frame frame;
   for (int i = 0; i < options.repeat; ++i) {
-    frame = render_scene(scene, render_options);
+    frame = render_scene(scene, render_options, std::move(frame));
     frame_ms.push_back(frame.stats.milliseconds);
   }
 

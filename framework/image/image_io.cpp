@@ -5,6 +5,7 @@
 #include <stb_image.h>
 #include <stb_image_write.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -41,10 +42,46 @@ void require_existing_file(const std::string& path) {
   if (fs::is_directory(status)) throw InputError(path + ": is a directory, not an image file");
 }
 
+// The largest image taken: 16384 a side (the usual GL_MAX_TEXTURE_SIZE) and 2^26 pixels (1 GiB
+// as linear floats). A 75-byte GIF header can claim 14000 x 12000 pixels, and stb allocates the
+// whole canvas before it reads a single pixel; the size is checked on the header first.
+constexpr int kMaxImageSide = 16384;
+constexpr long long kMaxImagePixels = 1LL << 26;
+
+// stb accepts some headers with a zero width or height (a PNM "2 0"): no texture can use that.
+void require_pixels(const std::string& path, int width, int height) {
+  const std::string size = std::to_string(width) + "x" + std::to_string(height);
+  if (width <= 0 || height <= 0) throw InputError(path + ": the image has no pixels (" + size + ")");
+  if (width > kMaxImageSide || height > kMaxImageSide || (long long)width * height > kMaxImagePixels) {
+    throw InputError(path + ": the image is " + size + " pixels; at most " + std::to_string(kMaxImageSide) +
+                     " a side and " + std::to_string(kMaxImagePixels) + " pixels are taken");
+  }
+}
+
+// stb_image also decodes PNM, GIF, PSD and PIC, which texel does not document or need, and
+// Debian's build of those decoders reads out of bounds on some malformed files (a 21-byte
+// 16-bit PGM crashes it: fuzz/corpus/image/finding-pgm-16bit-overread.pgm). They are refused
+// by their magic bytes before stb sees them (TGA, which has none, stays accepted).
+void refuse_undocumented_formats(const std::string& path) {
+  std::ifstream file(path, std::ios::binary);
+  char magic[4] = {0, 0, 0, 0};
+  file.read(magic, sizeof magic);
+  const auto starts = [&](const char* prefix, std::size_t n) { return std::equal(prefix, prefix + n, magic); };
+  const char* format = nullptr;
+  if (magic[0] == 'P' && magic[1] >= '1' && magic[1] <= '7') format = "PNM";
+  else if (starts("GIF8", 4)) format = "GIF";
+  else if (starts("8BPS", 4)) format = "PSD";
+  else if (starts("\x53\x80\xF6\x34", 4)) format = "PIC";
+  if (format != nullptr) {
+    throw InputError(path + ": " + format + " images are not supported (use PNG, JPEG, BMP, TGA or Radiance HDR)");
+  }
+}
+
 Image load_hdr(const std::string& path) {
   int width = 0, height = 0, channels = 0;
   std::unique_ptr<float, StbFree> data(stbi_loadf(path.c_str(), &width, &height, &channels, 4));
   if (!data) throw InputError(path + ": cannot decode image (" + failure_reason() + ")");
+  require_pixels(path, width, height);
   Image image(width, height);
   const float* source = data.get();
   for (std::size_t i = 0; i < image.pixels.size(); ++i) {
@@ -62,6 +99,7 @@ Image load_8bit(const std::string& path, ColorEncoding encoding) {
   int width = 0, height = 0, channels = 0;
   std::unique_ptr<stbi_uc, StbFree> data(stbi_load(path.c_str(), &width, &height, &channels, 4));
   if (!data) throw InputError(path + ": cannot decode image (" + failure_reason() + ")");
+  require_pixels(path, width, height);
   Image image(width, height);
   const stbi_uc* source = data.get();
   const bool decode = encoding == ColorEncoding::Srgb;
@@ -104,6 +142,9 @@ unsigned char quantize_unorm8(float value) {
 
 Image load_image(const std::string& path, ColorEncoding encoding) {
   require_existing_file(path);
+  refuse_undocumented_formats(path);
+  int width = 0, height = 0, channels = 0;
+  if (stbi_info(path.c_str(), &width, &height, &channels)) require_pixels(path, width, height);
   if (stbi_is_hdr(path.c_str())) return load_hdr(path);
   return load_8bit(path, encoding);
 }

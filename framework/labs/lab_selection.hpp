@@ -2,6 +2,7 @@
 // Which body of each lab runs: the student's or the reference. Chosen at run time, per lab
 // (`--lab mipmap=student`); every lab defaults to the reference, so an unfinished lab never
 // blocks work on another.
+#include <map>
 #include <string>
 #include <vector>
 
@@ -13,12 +14,30 @@ struct LabSelection {
   LabImpl uv_mapping = LabImpl::Reference;
   LabImpl perspective = LabImpl::Reference;
   LabImpl mipmap = LabImpl::Reference;
+  // Single steps that run another body than their lab (`--lab L01.1=student`), keyed by the
+  // step's marker: a student sees the one step just written while the lab's later steps,
+  // still stubs, stay on the reference instead of painting the placeholder everywhere.
+  std::map<std::string, LabImpl> steps;
+
+  // The body step `marker` (e.g. "L03.2") runs: its own override, else its lab's choice.
+  LabImpl step(const std::string& marker) const;
+  // Whether any step of any lab runs the student's body.
+  bool any_student() const;
 };
 
 // The lab names accepted by `--lab`, in lecture order.
 const std::vector<std::string>& lab_names();
 
-// Applies one "NAME=student|reference" assignment. Throws InputError naming the bad part.
+// The step markers of a lab, in order (lab 01: L01.1 .. L01.5); empty for an unknown lab.
+const std::vector<std::string>& lab_steps(const std::string& lab);
+
+// Bit k set: step k of `lab` (in lab_steps order) runs the student's body. Each lab's
+// functions(const LabSelection&) builds its table from this.
+unsigned student_step_mask(const LabSelection& selection, const std::string& lab);
+
+// Applies one "NAME=student|reference" assignment, NAME a lab, a step marker or "all". A lab
+// (or all) set after one of its steps replaces that step's choice: the later one wins. Throws
+// InputError naming the bad part.
 void apply_lab_choice(LabSelection& selection, const std::string& assignment);
 
 const char* to_string(LabImpl impl);

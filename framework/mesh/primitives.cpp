@@ -99,6 +99,7 @@ Mesh make_uv_sphere(float radius, int slices, int stacks) {
   stacks = std::max(stacks, 2);
   Mesh mesh;
   mesh.name = "uv_sphere";
+  mesh.lecture_sphere = true;
   const double r = radius;
 
   // Ring k (1 .. stacks - 1) sits at v = k / stacks, i.e. theta = pi (1 - v); slice s at

@@ -116,20 +116,12 @@ void check_target(const RenderTarget& target) {
 
 FragmentLabs choose_labs(const LabSelection& selection) {
   FragmentLabs labs;
-  // The reference bodies are called directly; the student's through its dispatch table.
-  if (selection.perspective == LabImpl::Reference) {
-    labs.perspective_barycentrics = &perspective::reference::perspective_barycentrics;
-    labs.affine_barycentrics = &perspective::reference::affine_barycentrics;
-  } else {
-    const perspective::Functions& functions = perspective::functions(selection.perspective);
-    labs.perspective_barycentrics = functions.perspective_barycentrics;
-    labs.affine_barycentrics = functions.affine_barycentrics;
-  }
-  labs.interpolate_uv = selection.uv_mapping == LabImpl::Reference
-                            ? &uv_mapping::reference::interpolate_uv
-                            : uv_mapping::functions(selection.uv_mapping).interpolate_uv;
-  labs.any_student = selection.uv_mapping == LabImpl::Student || selection.perspective == LabImpl::Student ||
-                     selection.mipmap == LabImpl::Student;
+  // Each step's body as the selection says (the reference's are the plain functions).
+  const perspective::Functions& perspective_functions = perspective::functions(selection);
+  labs.perspective_barycentrics = perspective_functions.perspective_barycentrics;
+  labs.affine_barycentrics = perspective_functions.affine_barycentrics;
+  labs.interpolate_uv = uv_mapping::functions(selection).interpolate_uv;
+  labs.any_student = selection.any_student();
   return labs;
 }
 
@@ -178,8 +170,8 @@ PassStats run_pass(RenderTarget& target, const PassDesc& desc, const PipelineOpt
     std::vector<std::size_t> begins(thread_slots);
     for (std::size_t d = 0; d < desc.draws.size(); ++d) {
       const DrawCall& draw = desc.draws[d];
-      draws[d] = DrawState{draw.shader,      draw.blend,           draw.depth_test,
-                           draw.depth_write, draw.needs_tangents, draw.shader ? draw.shader->inputs() : FragmentInputs{}};
+      draws[d] = DrawState{draw.shader, draw.blend, draw.depth_test, draw.depth_write, draw.needs_tangents,
+                           draw.shader != nullptr ? draw.shader->inputs() : FragmentInputs{}};
       if (draw.mesh == nullptr) continue;
       stats.triangles_in += draw.mesh->triangle_count();
       const VertexTransform transform =

@@ -1,6 +1,8 @@
 // Tile rasterization: coverage by exact integer edge functions, early depth test, the fragment
-// stage and blending. The per-pixel loops step the edge functions incrementally and call only
-// the lab functions (through pointers chosen once per pass) and the one shader.
+// stage and blending. Two fragment stages compute the same bits: per fragment (any student body
+// selected: the lab functions through the pass's pointers, a placeholder check around each
+// fragment, one virtual shade() per fragment), and in runs of a row's pixels when every lab is
+// the reference (SIMD kernels for depth and derivatives, one shade_batch() per run).
 #include "framework/pipeline/rasterizer.hpp"
 
 #include <algorithm>
@@ -13,25 +15,12 @@
 #endif
 
 #include "framework/labs/placeholder.hpp"
+#include "framework/pipeline/fragment_kernels.hpp"
 
 namespace texel::pipeline_detail {
 namespace {
 
 using perspective::InterpolationMode;
-
-// uv derivatives beyond 2^20 per pixel select the coarsest level of any texture anyway; the
-// clamp keeps helper pixels beyond a triangle's horizon (where the perspective-correct uv has
-// a pole) from handing Inf or NaN to the shader.
-constexpr double kMaxDerivative = 0x1p20;
-
-// A NaN fails the first comparison and becomes the limit (the coarsest footprint), so it never
-// reaches the shader.
-float finite_derivative(double d) {
-  d = d < kMaxDerivative ? d : kMaxDerivative;
-  d = d > -kMaxDerivative ? d : -kMaxDerivative;
-  return float(d);
-}
-vec2 finite_derivative(dvec2 d) { return vec2(finite_derivative(d.x), finite_derivative(d.y)); }
 
 float finite_channel(float c) {
   if (c != c) return 0.0f;
@@ -140,13 +129,11 @@ dvec3 screen_barycentrics(const SetupTriangle& triangle, const RowEdges& row, in
          triangle.inv_area;
 }
 
-// Window depth is affine in screen space: interpolate it with the screen barycentrics.
-float window_depth(const SetupTriangle& triangle, const dvec3& b) {
-  double z = b.x * triangle.depth[0] + b.y * triangle.depth[1] + b.z * triangle.depth[2] + triangle.depth_offset;
-  z = z < 1.0 ? z : 1.0;
-  z = z > 0.0 ? z : 0.0;
-  return float(z);
+DepthPlane depth_plane(const SetupTriangle& triangle) {
+  return DepthPlane{{triangle.depth[0], triangle.depth[1], triangle.depth[2]}, triangle.depth_offset};
 }
+
+float window_depth(const SetupTriangle& triangle, const dvec3& b) { return window_depth(depth_plane(triangle), b); }
 
 // Less-than depth test with optional write. A target without depth passes everything.
 bool depth_pass(float* depth_buffer, std::size_t index, float z, const DrawState& draw) {
@@ -156,16 +143,8 @@ bool depth_pass(float* depth_buffer, std::size_t index, float z, const DrawState
   return true;
 }
 
-// Perspective-correct uv = U / Q with Q = sum b_i / w_i and U = sum uv_i b_i / w_i, both
-// affine in screen space; their per-pixel gradients are constant over the triangle. Made per
-// triangle and tile, so the setup records stay small.
-struct PerspectivePlanes {
-  double inv_w[3];
-  dvec2 uv_over_w[3];
-  double dq_dx = 0.0, dq_dy = 0.0;
-  dvec2 du_dx{0.0}, du_dy{0.0};
-};
-
+// The planes of U and Q (fragment_kernels.hpp), made per triangle and tile so that the setup
+// records stay small.
 PerspectivePlanes perspective_planes(const SetupTriangle& triangle) {
   PerspectivePlanes planes;
   for (int i = 0; i < 3; ++i) {
@@ -179,22 +158,6 @@ PerspectivePlanes perspective_planes(const SetupTriangle& triangle) {
     planes.du_dy += planes.uv_over_w[i] * db_dy;
   }
   return planes;
-}
-
-// Exact d uv / dx and d uv / dy of the perspective-correct uv = U / Q at the sample:
-// d(U / Q) = (dU - (U / Q) dQ) / Q.
-[[gnu::always_inline]] inline void analytic_derivatives(const PerspectivePlanes& planes, const dvec3& b, vec2& duv_dx,
-                                                        vec2& duv_dy) {
-  const double q = b.x * planes.inv_w[0] + b.y * planes.inv_w[1] + b.z * planes.inv_w[2];
-  if (!(q > 0.0)) {
-    duv_dx = duv_dy = vec2(0.0f);
-    return;
-  }
-  const dvec2 u = b.x * planes.uv_over_w[0] + b.y * planes.uv_over_w[1] + b.z * planes.uv_over_w[2];
-  const double inv_q = 1.0 / q;
-  const dvec2 uv = u * inv_q;
-  duv_dx = finite_derivative((planes.du_dx - uv * planes.dq_dx) * inv_q);
-  duv_dy = finite_derivative((planes.du_dy - uv * planes.dq_dy) * inv_q);
 }
 
 vec3 to_float(const dvec3& b) { return vec3(float(b.x), float(b.y), float(b.z)); }
@@ -266,32 +229,6 @@ vec3 span_world(SpanCursor& cursor, const SetupTriangle& triangle, const RowEdge
   write_color(destination, color, draw.blend);
 }
 
-void rasterize_depth_only(const RasterContext& context, const SetupTriangle& triangle, const DrawState& draw,
-                          const TileRect& tile, TileCounters& counters) {
-  float* depth_buffer = context.target->has_depth() ? context.target->depth.data() : nullptr;
-  if (depth_buffer == nullptr) return;
-  const std::size_t width = std::size_t(context.target->width);
-  const int y_first = std::max(tile.min_y, triangle.min_y);
-  const int y_last = std::min(tile.max_y, triangle.max_y);
-  for (int y = y_first; y <= y_last; ++y) {
-    const RowCoverage coverage = row_coverage(triangle, y);
-    const int x_first = std::max(coverage.first, tile.min_x);
-    const int x_last = std::min(coverage.last, tile.max_x);
-    if (x_first > x_last) continue;
-    const RowEdges row = row_edges(triangle, y);
-    std::int64_t e0 = row.at_zero[0] + std::int64_t(x_first) * triangle.edge_step_x[0];
-    std::int64_t e1 = row.at_zero[1] + std::int64_t(x_first) * triangle.edge_step_x[1];
-    std::int64_t e2 = row.at_zero[2] + std::int64_t(x_first) * triangle.edge_step_x[2];
-    for (int x = x_first; x <= x_last;
-         ++x, e0 += triangle.edge_step_x[0], e1 += triangle.edge_step_x[1], e2 += triangle.edge_step_x[2]) {
-      const dvec3 b = dvec3(double(e0), double(e1), double(e2)) * triangle.inv_area;
-      if (!depth_pass(depth_buffer, std::size_t(y) * width + std::size_t(x), window_depth(triangle, b), draw)) {
-        ++counters.fragments_depth_rejected;
-      }
-    }
-  }
-}
-
 // One fragment per covered pixel, analytic derivatives.
 template <InterpolationMode kMode>
 void rasterize_pixels(const RasterContext& context, const SetupTriangle& triangle, const DrawState& draw,
@@ -346,104 +283,60 @@ void rasterize_pixels(const RasterContext& context, const SetupTriangle& triangl
 // ---- the batched fragment stage (every lab on the reference) ---------------------------------
 //
 // With no student body selected there is no placeholder to attribute to a fragment, so a row's
-// covered pixels go through the stages in runs of up to kBatch: screen barycentrics and depth
-// for the run, the depth test (survivors are compacted), lab 02's barycentrics and lab 01's uv,
-// the derivatives, one shader call for the run, blending. The pixels of a run are distinct, so
-// finishing a stage for the whole run before the next changes no result: each fragment sees
-// the same operations in the same order as in the per-fragment path (rasterize_pixels), and
-// the tests compare the two bit for bit.
-//
-// The arithmetic stages run two lanes at a time in SSE2 (the x86-64 baseline). Each SIMD
-// operation is the scalar one per lane (IEEE, round to nearest; no FMA), and the selects are the
-// scalar code's: x < c ? x : c is minpd(x, c) and x > c ? x : c is maxpd(x, c), NaN included.
-// Lanes past a run's end compute on stale (initialized) values and are never read.
-constexpr int kBatch = 64;
+// covered pixels go through the stages in runs of up to kRunLength: screen barycentrics and
+// depth (SIMD kernels), the depth test (survivors are compacted), lab 02's barycentrics and lab
+// 01's uv, the derivatives (SIMD kernels), one shader call for the run, blending. The pixels of
+// a run are distinct, so finishing a stage for the whole run before the next changes no
+// result: each fragment sees the same operations in the same order as in the per-fragment path
+// (rasterize_pixels), and the tests compare the two bit for bit.
 
-struct alignas(64) FragmentBatch {
-  // Per pixel of the run, then (after compaction) per surviving fragment.
-  double b0[kBatch], b1[kBatch], b2[kBatch];  // screen barycentrics, E_i / A
-  float depth[kBatch];
-  int x[kBatch];
-  Fragment fragments[kBatch];
-  vec4 colors[kBatch];
+// What one thread keeps for its runs; initialized once, as the kernels read whole SIMD groups.
+struct RunScratch {
+  RunArrays arrays;
+  int x[kRunLength]{};
+  Fragment fragments[kRunLength];
+  vec4 colors[kRunLength]{};
 };
 
-// The derivative stage stores d/dx and d/dy of a fragment as one 16-byte value.
-static_assert(offsetof(Fragment, duv_dy) == offsetof(Fragment, duv_dx) + sizeof(vec2));
+// One per thread, kept for all its runs: a pass allocates nothing per tile or triangle.
+RunScratch& thread_scratch() {
+  thread_local RunScratch scratch;
+  return scratch;
+}
 
-// Below 2^52 in magnitude at both ends of a run, every edge value of the run and every
-// partial product k * step is an integer below 2^53, so E_first + k * step computed in double
-// is exact: the same value as converting each integer E (which is what the per-pixel path does).
-constexpr double kExactEdge = 0x1p52;
-
-bool run_is_exact_in_double(const SetupTriangle& triangle, const RowEdges& row, int x_first, int x_last) {
+// The edge functions of a row from pixel x on.
+EdgeRun run_edges(const SetupTriangle& triangle, const RowEdges& row, int x) {
+  EdgeRun edges;
   for (int i = 0; i < 3; ++i) {
-    const double first = double(row.at_zero[i] + std::int64_t(x_first) * triangle.edge_step_x[i]);
-    const double last = double(row.at_zero[i] + std::int64_t(x_last) * triangle.edge_step_x[i]);
-    if (!(std::abs(first) < kExactEdge && std::abs(last) < kExactEdge)) return false;
+    edges.first[i] = row.at_zero[i] + std::int64_t(x) * triangle.edge_step_x[i];
+    edges.step[i] = triangle.edge_step_x[i];
   }
-  return true;
+  return edges;
 }
 
-// Stage 1: screen barycentrics and window depth (window_depth) of pixels x_first + k, k < count.
-void barycentrics_and_depth(const SetupTriangle& triangle, const RowEdges& row, int x_first, int count,
-                            FragmentBatch& batch) {
-  const double inv_area = triangle.inv_area;
-  if (run_is_exact_in_double(triangle, row, x_first, x_first + count - 1)) {
-    double e_first[3], e_step[3];
-    for (int i = 0; i < 3; ++i) {
-      e_first[i] = double(row.at_zero[i] + std::int64_t(x_first) * triangle.edge_step_x[i]);
-      e_step[i] = double(triangle.edge_step_x[i]);
-    }
-    for (int k = 0; k < count; ++k) {  // vectorized by the compiler
-      const double kd = double(k);
-      batch.b0[k] = (e_first[0] + kd * e_step[0]) * inv_area;
-      batch.b1[k] = (e_first[1] + kd * e_step[1]) * inv_area;
-      batch.b2[k] = (e_first[2] + kd * e_step[2]) * inv_area;
-    }
-  } else {
-    for (int k = 0; k < count; ++k) {
-      const std::int64_t x = std::int64_t(x_first + k);
-      batch.b0[k] = double(row.at_zero[0] + x * triangle.edge_step_x[0]) * inv_area;
-      batch.b1[k] = double(row.at_zero[1] + x * triangle.edge_step_x[1]) * inv_area;
-      batch.b2[k] = double(row.at_zero[2] + x * triangle.edge_step_x[2]) * inv_area;
-    }
-  }
-#if defined(__SSE2__)
-  const __m128d d0 = _mm_set1_pd(triangle.depth[0]), d1 = _mm_set1_pd(triangle.depth[1]);
-  const __m128d d2 = _mm_set1_pd(triangle.depth[2]), offset = _mm_set1_pd(triangle.depth_offset);
-  const __m128d one = _mm_set1_pd(1.0), zero = _mm_setzero_pd();
-  for (int k = 0; k < count; k += 2) {
-    __m128d z = _mm_add_pd(_mm_mul_pd(_mm_load_pd(batch.b0 + k), d0), _mm_mul_pd(_mm_load_pd(batch.b1 + k), d1));
-    z = _mm_add_pd(_mm_add_pd(z, _mm_mul_pd(_mm_load_pd(batch.b2 + k), d2)), offset);
-    z = _mm_max_pd(_mm_min_pd(z, one), zero);
-    _mm_storel_pi(reinterpret_cast<__m64*>(batch.depth + k), _mm_cvtpd_ps(z));
-  }
-#else
-  for (int k = 0; k < count; ++k) batch.depth[k] = window_depth(triangle, dvec3(batch.b0[k], batch.b1[k], batch.b2[k]));
-#endif
-}
-
-// Stage 2: the depth test (and write) of the run's pixels, whose depth row starts at x_first.
-// The survivors are moved to the front of the arrays, in order, with their x. Returns their number.
-int depth_test_and_compact(const DrawState& draw, float* depth_run, int x_first, int count, FragmentBatch& batch) {
+// The depth test (and write) of a run's pixels, whose depth row starts at the run's first
+// pixel. The survivors are moved to the front of the arrays, in order, with their x. Returns
+// their number.
+int depth_test_and_compact(const DrawState& draw, float* depth_run, int x_first, int count, RunScratch& scratch) {
+  RunArrays& run = scratch.arrays;
   std::uint64_t passed = count == 64 ? ~std::uint64_t(0) : (std::uint64_t(1) << count) - 1;
+  static_assert(kRunLength <= 64, "one bit per pixel of a run");
   if (depth_run != nullptr && (draw.depth_test || draw.depth_write)) {
     passed = 0;
     int k = 0;
 #if defined(__SSE2__)
     if (draw.depth_test) {
       for (; k + 4 <= count; k += 4) {
-        const __m128 z = _mm_load_ps(batch.depth + k);
+        const __m128 z = _mm_load_ps(run.depth + k);
         const __m128 stored = _mm_loadu_ps(depth_run + k);
-        const __m128 pass = _mm_cmplt_ps(z, stored);
+        const __m128 pass = _mm_cmplt_ps(z, stored);  // z < stored, as depth_pass
         if (draw.depth_write) _mm_storeu_ps(depth_run + k, _mm_or_ps(_mm_and_ps(pass, z), _mm_andnot_ps(pass, stored)));
         passed |= std::uint64_t(_mm_movemask_ps(pass)) << k;
       }
     }
 #endif
     for (; k < count; ++k) {
-      const float z = batch.depth[k];
+      const float z = run.depth[k];
       const bool pass = !draw.depth_test || z < depth_run[k];
       if (pass && draw.depth_write) depth_run[k] = z;
       passed |= std::uint64_t(pass) << k;
@@ -451,78 +344,73 @@ int depth_test_and_compact(const DrawState& draw, float* depth_run, int x_first,
   }
   const int n = std::popcount(passed);
   if (n == count) {
-    for (int k = 0; k < count; ++k) batch.x[k] = x_first + k;
+    for (int k = 0; k < count; ++k) scratch.x[k] = x_first + k;
     return n;
   }
   for (int i = 0; passed != 0; ++i, passed &= passed - 1) {
     const int k = std::countr_zero(passed);  // >= i: moving down in place is safe
-    batch.x[i] = x_first + k;
-    batch.depth[i] = batch.depth[k];
-    batch.b0[i] = batch.b0[k];
-    batch.b1[i] = batch.b1[k];
-    batch.b2[i] = batch.b2[k];
+    scratch.x[i] = x_first + k;
+    run.depth[i] = run.depth[k];
+    run.b0[i] = run.b0[k];
+    run.b1[i] = run.b1[k];
+    run.b2[i] = run.b2[k];
   }
   return n;
 }
 
-// Stage 4: analytic_derivatives of each fragment, stored into the fragments.
-void derivatives_of_run(const PerspectivePlanes& planes, int n, FragmentBatch& batch) {
-#if defined(__SSE2__)
-  const __m128d w0 = _mm_set1_pd(planes.inv_w[0]), w1 = _mm_set1_pd(planes.inv_w[1]);
-  const __m128d w2 = _mm_set1_pd(planes.inv_w[2]);
-  const __m128d u0 = _mm_set1_pd(planes.uv_over_w[0].x), u1 = _mm_set1_pd(planes.uv_over_w[1].x);
-  const __m128d u2 = _mm_set1_pd(planes.uv_over_w[2].x);
-  const __m128d v0 = _mm_set1_pd(planes.uv_over_w[0].y), v1 = _mm_set1_pd(planes.uv_over_w[1].y);
-  const __m128d v2 = _mm_set1_pd(planes.uv_over_w[2].y);
-  const __m128d dq_dx = _mm_set1_pd(planes.dq_dx), dq_dy = _mm_set1_pd(planes.dq_dy);
-  const __m128d du_dx = _mm_set1_pd(planes.du_dx.x), dv_dx = _mm_set1_pd(planes.du_dx.y);
-  const __m128d du_dy = _mm_set1_pd(planes.du_dy.x), dv_dy = _mm_set1_pd(planes.du_dy.y);
-  const __m128d limit = _mm_set1_pd(kMaxDerivative), minus_limit = _mm_set1_pd(-kMaxDerivative);
-  for (int i = 0; i < n; i += 2) {
-    const __m128d bx = _mm_load_pd(batch.b0 + i), by = _mm_load_pd(batch.b1 + i), bz = _mm_load_pd(batch.b2 + i);
-    const __m128d q = _mm_add_pd(_mm_add_pd(_mm_mul_pd(bx, w0), _mm_mul_pd(by, w1)), _mm_mul_pd(bz, w2));
-    const __m128d valid = _mm_cmpgt_pd(q, _mm_setzero_pd());  // else both derivatives are 0
-    const __m128d inv_q = _mm_div_pd(_mm_set1_pd(1.0), q);
-    const __m128d u = _mm_mul_pd(
-        _mm_add_pd(_mm_add_pd(_mm_mul_pd(bx, u0), _mm_mul_pd(by, u1)), _mm_mul_pd(bz, u2)), inv_q);
-    const __m128d v = _mm_mul_pd(
-        _mm_add_pd(_mm_add_pd(_mm_mul_pd(bx, v0), _mm_mul_pd(by, v1)), _mm_mul_pd(bz, v2)), inv_q);
-    // finite_derivative((d_plane - uv * dq) * inv_q), or 0 where q is not positive.
-    const auto derivative = [&](__m128d d_plane, __m128d uv, __m128d dq) {
-      const __m128d d = _mm_mul_pd(_mm_sub_pd(d_plane, _mm_mul_pd(uv, dq)), inv_q);
-      return _mm_cvtpd_ps(_mm_and_pd(_mm_max_pd(_mm_min_pd(d, limit), minus_limit), valid));
-    };
-    // (du/dx, dv/dx, du/dy, dv/dy) of lanes 0 and 1: one store per fragment.
-    const __m128 dx = _mm_unpacklo_ps(derivative(du_dx, u, dq_dx), derivative(dv_dx, v, dq_dx));
-    const __m128 dy = _mm_unpacklo_ps(derivative(du_dy, u, dq_dy), derivative(dv_dy, v, dq_dy));
-    _mm_storeu_ps(&batch.fragments[i].duv_dx.x, _mm_movelh_ps(dx, dy));
-    _mm_storeu_ps(&batch.fragments[i + 1].duv_dx.x, _mm_movehl_ps(dy, dx));
-  }
-#else
-  for (int i = 0; i < n; ++i) {
-    Fragment& f = batch.fragments[i];
-    analytic_derivatives(planes, dvec3(batch.b0[i], batch.b1[i], batch.b2[i]), f.duv_dx, f.duv_dy);
-  }
-#endif
-}
-
-// Stage 6: blends the run's colors into a row of the target (write_color, fragment by fragment).
-void write_run(vec4* color_row, const FragmentBatch& batch, int n, BlendMode mode) {
+// Blends the run's colors into a row of the target (write_color, fragment by fragment).
+// `contiguous`: fragment i is at x[0] + i (no pixel of the run failed the depth test).
+void write_run(vec4* color_row, const RunScratch& scratch, int n, bool contiguous, BlendMode mode) {
 #if defined(__SSE2__)
   if (mode == BlendMode::Opaque) {
-    // Store, and note whether any channel is not finite (c * 0 is 0 only for finite c); such
-    // colors are stored again through write_color, which makes them finite.
+    // Store, and note whether any channel is not finite (c * 0 is 0 only for a finite c); such
+    // a run is stored again through write_color, which makes its colors finite.
     const __m128 zero = _mm_setzero_ps();
     __m128 not_finite = zero;
-    for (int i = 0; i < n; ++i) {
-      const __m128 c = _mm_loadu_ps(&batch.colors[i].x);
+    const auto store = [&](vec4& destination, const vec4& color) {
+      const __m128 c = _mm_loadu_ps(&color.x);
       not_finite = _mm_or_ps(not_finite, _mm_cmpneq_ps(_mm_mul_ps(c, zero), zero));
-      _mm_storeu_ps(&color_row[batch.x[i]].x, c);
+      _mm_storeu_ps(&destination.x, c);
+    };
+    if (contiguous) {
+      vec4* destination = color_row + scratch.x[0];
+      for (int i = 0; i < n; ++i) store(destination[i], scratch.colors[i]);
+    } else {
+      for (int i = 0; i < n; ++i) store(color_row[scratch.x[i]], scratch.colors[i]);
     }
     if (_mm_movemask_ps(not_finite) == 0) return;
   }
+#else
+  (void)contiguous;
 #endif
-  for (int i = 0; i < n; ++i) write_color(color_row[batch.x[i]], batch.colors[i], mode);
+  for (int i = 0; i < n; ++i) write_color(color_row[scratch.x[i]], scratch.colors[i], mode);
+}
+
+// Depth only (no shader, or a target without color): the run kernels and the depth test.
+void rasterize_depth_only(const RasterContext& context, const SetupTriangle& triangle, const DrawState& draw,
+                          const TileRect& tile, TileCounters& counters) {
+  float* depth_buffer = context.target->has_depth() ? context.target->depth.data() : nullptr;
+  if (depth_buffer == nullptr) return;
+  const std::size_t width = std::size_t(context.target->width);
+  const DepthPlane depth = depth_plane(triangle);
+  RunScratch& scratch = thread_scratch();
+  const int y_first = std::max(tile.min_y, triangle.min_y);
+  const int y_last = std::min(tile.max_y, triangle.max_y);
+  for (int y = y_first; y <= y_last; ++y) {
+    const RowCoverage coverage = row_coverage(triangle, y);
+    const int x_first = std::max(coverage.first, tile.min_x);
+    const int x_last = std::min(coverage.last, tile.max_x);
+    if (x_first > x_last) continue;
+    const RowEdges row = row_edges(triangle, y);
+    float* depth_row = depth_buffer + std::size_t(y) * width;
+    for (int run_first = x_first; run_first <= x_last; run_first += kRunLength) {
+      const int count = std::min(kRunLength, x_last - run_first + 1);
+      run_barycentrics_and_depth(run_edges(triangle, row, run_first), triangle.inv_area, depth, count,
+                                 scratch.arrays);
+      const int n = depth_test_and_compact(draw, depth_row + run_first, run_first, count, scratch);
+      counters.fragments_depth_rejected += std::uint64_t(count - n);
+    }
+  }
 }
 
 template <InterpolationMode kMode>
@@ -534,8 +422,16 @@ void rasterize_pixels_batched(const RasterContext& context, const SetupTriangle&
   const FragmentLabs& labs = context.labs;
   const int span = std::max(1, context.interpolation.span);
   const PerspectivePlanes planes = perspective_planes(triangle);
-  FragmentBatch batch{};  // every lane initialized: the SIMD stages read and write whole pairs
-  for (Fragment& f : batch.fragments) f.front_facing = triangle.front_facing;
+  const DepthPlane depth = depth_plane(triangle);
+  RunScratch& scratch = thread_scratch();
+  const RunArrays& run = scratch.arrays;
+  Fragment* const fragments = scratch.fragments;
+  for (Fragment& f : scratch.fragments) {  // what the stages below do not write stays at its default
+    f.position = vec3(0.0f);
+    f.normal = vec3(0.0f);
+    f.tangent = vec4(0.0f);
+    f.front_facing = triangle.front_facing;
+  }
   const int y_first = std::max(tile.min_y, triangle.min_y);
   const int y_last = std::min(tile.max_y, triangle.max_y);
   for (int y = y_first; y <= y_last; ++y) {
@@ -547,58 +443,60 @@ void rasterize_pixels_batched(const RasterContext& context, const SetupTriangle&
     float* depth_row = depth_buffer != nullptr ? depth_buffer + std::size_t(y) * width : nullptr;
     vec4* color_row = color_buffer + std::size_t(y) * width;
     SpanCursor cursor;
-    for (int run_first = x_first; run_first <= x_last; run_first += kBatch) {
-      const int count = std::min(kBatch, x_last - run_first + 1);
-      barycentrics_and_depth(triangle, row, run_first, count, batch);
-      const int n = depth_test_and_compact(draw, depth_row ? depth_row + run_first : nullptr, run_first, count, batch);
+    for (int run_first = x_first; run_first <= x_last; run_first += kRunLength) {
+      const int count = std::min(kRunLength, x_last - run_first + 1);
+      run_barycentrics_and_depth(run_edges(triangle, row, run_first), triangle.inv_area, depth, count,
+                                 scratch.arrays);
+      const int n =
+          depth_test_and_compact(draw, depth_row ? depth_row + run_first : nullptr, run_first, count, scratch);
       counters.fragments_depth_rejected += std::uint64_t(count - n);
       if (n == 0) continue;
 
-      // Stage 3: the labs' barycentrics and uv (the reference bodies, called directly).
-      for (int i = 0; i < n; ++i) {
-        Fragment& f = batch.fragments[i];
-        const vec3 screen(float(batch.b0[i]), float(batch.b1[i]), float(batch.b2[i]));
-        vec3 world;
-        if constexpr (kMode == InterpolationMode::Exact) {
-          world = perspective::reference::perspective_barycentrics(screen, triangle.inv_w);
-        } else if constexpr (kMode == InterpolationMode::Affine) {
-          world = perspective::reference::affine_barycentrics(screen, triangle.inv_w);
-        } else {
-          world = span_world(cursor, triangle, row, coverage, batch.x[i], span, labs);
-        }
-        f.barycentric = world;
-        f.uv = uv_mapping::reference::interpolate_uv(world, triangle.uv[0], triangle.uv[1], triangle.uv[2]);
-        f.pixel = ivec2(batch.x[i], y);
-        f.depth = batch.depth[i];
+      // The labs' barycentrics and uv: the reference bodies (in the run kernel for Exact).
+      if constexpr (kMode == InterpolationMode::Exact) {
+        run_perspective_uv(triangle.inv_w, triangle.uv, run, n, fragments);
       }
-      derivatives_of_run(planes, n, batch);
+      for (int i = 0; i < n; ++i) {
+        Fragment& f = fragments[i];
+        if constexpr (kMode != InterpolationMode::Exact) {
+          vec3 world;
+          if constexpr (kMode == InterpolationMode::Affine) {
+            const vec3 screen(float(run.b0[i]), float(run.b1[i]), float(run.b2[i]));
+            world = perspective::reference::affine_barycentrics(screen, triangle.inv_w);
+          } else {
+            world = span_world(cursor, triangle, row, coverage, scratch.x[i], span, labs);
+          }
+          f.barycentric = world;
+          f.uv = uv_mapping::reference::interpolate_uv(world, triangle.uv[0], triangle.uv[1], triangle.uv[2]);
+        }
+        f.pixel = ivec2(scratch.x[i], y);
+        f.depth = run.depth[i];
+      }
+      run_derivatives(planes, run, n, fragments);
 
-      // Stage 5: the world-space attributes the shader reads (shade_fragment's formulas).
+      // The world-space attributes the shader reads (shade_fragment's formulas).
       if (draw.inputs.position) {
         for (int i = 0; i < n; ++i) {
-          Fragment& f = batch.fragments[i];
-          const vec3 w = f.barycentric;
-          f.position = w.x * triangle.position[0] + w.y * triangle.position[1] + w.z * triangle.position[2];
+          const vec3 w = fragments[i].barycentric;
+          fragments[i].position = w.x * triangle.position[0] + w.y * triangle.position[1] + w.z * triangle.position[2];
         }
       }
       if (draw.inputs.normal) {
         for (int i = 0; i < n; ++i) {
-          Fragment& f = batch.fragments[i];
-          const vec3 w = f.barycentric;
-          f.normal = w.x * triangle.normal[0] + w.y * triangle.normal[1] + w.z * triangle.normal[2];
+          const vec3 w = fragments[i].barycentric;
+          fragments[i].normal = w.x * triangle.normal[0] + w.y * triangle.normal[1] + w.z * triangle.normal[2];
         }
       }
       if (draw.tangents) {
         for (int i = 0; i < n; ++i) {
-          Fragment& f = batch.fragments[i];
-          const vec3 w = f.barycentric;
-          f.tangent = w.x * triangle.tangent[0] + w.y * triangle.tangent[1] + w.z * triangle.tangent[2];
+          const vec3 w = fragments[i].barycentric;
+          fragments[i].tangent = w.x * triangle.tangent[0] + w.y * triangle.tangent[1] + w.z * triangle.tangent[2];
         }
       }
 
-      draw.shader->shade_batch(batch.fragments, n, batch.colors, counters.shading);
+      draw.shader->shade_batch(fragments, n, scratch.colors, counters.shading);
       counters.fragments_shaded += std::uint64_t(n);
-      write_run(color_row, batch, n, draw.blend);
+      write_run(color_row, scratch, n, n == count, draw.blend);
     }
   }
 }
@@ -713,15 +611,30 @@ RasterizeFunction choose_rasterizer(const RasterContext& context) {
 void clear_tile(const RasterContext& context, const TileRect& tile) {
   RenderTarget& target = *context.target;
   const std::size_t width = std::size_t(target.width);
+  const std::size_t row_length = std::size_t(tile.max_x - tile.min_x + 1);
   for (int y = tile.min_y; y <= tile.max_y; ++y) {
     const std::size_t begin = std::size_t(y) * width + std::size_t(tile.min_x);
-    const std::size_t end = std::size_t(y) * width + std::size_t(tile.max_x) + 1;
-    if (target.has_color())
-      std::fill(target.color.begin() + std::ptrdiff_t(begin), target.color.begin() + std::ptrdiff_t(end),
-                context.clear_color);
-    if (target.has_depth())
-      std::fill(target.depth.begin() + std::ptrdiff_t(begin), target.depth.begin() + std::ptrdiff_t(end),
-                context.clear_depth);
+    if (target.has_color()) {
+      vec4* row = target.color.data() + begin;
+#if defined(__SSE2__)
+      // Four pixels an iteration: std::fill of vec4 spends more on the loop than on the stores.
+      const __m128 color = _mm_loadu_ps(&context.clear_color.x);
+      std::size_t i = 0;
+      for (; i + 4 <= row_length; i += 4) {
+        _mm_storeu_ps(&row[i].x, color);
+        _mm_storeu_ps(&row[i + 1].x, color);
+        _mm_storeu_ps(&row[i + 2].x, color);
+        _mm_storeu_ps(&row[i + 3].x, color);
+      }
+      for (; i < row_length; ++i) _mm_storeu_ps(&row[i].x, color);
+#else
+      std::fill(row, row + row_length, context.clear_color);
+#endif
+    }
+    if (target.has_depth()) {
+      float* row = target.depth.data() + begin;
+      std::fill(row, row + row_length, context.clear_depth);
+    }
   }
 }
 

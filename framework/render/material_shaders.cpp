@@ -43,13 +43,12 @@ void UnlitShader::shade_batch(const Fragment* fragments, int count, vec4* colors
     for (int i = 0; i < count; ++i) colors[i] = base_color;
     return;
   }
-  // The same product as shade(), with the texture and sampler looked up once per run.
+  // The same product as shade() (IEEE products commute), with the texture and sampler looked
+  // up once per run and the run sampled in one call.
   const Texture2D& texture = *scene_.textures[std::size_t(base.texture)];
   const Sampler& sampler = scene_.samplers[std::size_t(base.sampler)];
-  for (int i = 0; i < count; ++i) {
-    const Fragment& f = fragments[i];
-    colors[i] = base_color * sample_texture(texture, sampler, f.uv, f.duv_dx, f.duv_dy, labs_, counters);
-  }
+  sample_texture_batch(texture, sampler, fragments, count, colors, labs_, counters);
+  for (int i = 0; i < count; ++i) colors[i] = base_color * colors[i];
 }
 
 BlinnPhongShader::BlinnPhongShader(const Scene& scene, const Material& material, std::vector<ShadedLight> lights,

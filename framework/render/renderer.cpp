@@ -6,11 +6,14 @@
 #include <mutex>
 #include <set>
 
+#include "framework/labs/placeholder.hpp"
 #include "framework/mesh/tangents.hpp"
 #include "framework/render/bounds.hpp"
 #include "framework/render/debug_shaders.hpp"
+#include "framework/render/lab_sphere_uvs.hpp"
 #include "framework/render/material_shaders.hpp"
 #include "framework/render/shadow_pass.hpp"
+#include "labs/01_uv_mapping/uv_mapping.hpp"
 
 namespace texel {
 
@@ -62,9 +65,25 @@ void report_textures(const Scene& scene, const std::vector<const Material*>& vis
   }
 }
 
+// Shades a draw whose vertex data came from an unfinished step: marking every fragment makes
+// the pipeline paint it with the placeholder checker.
+class PlaceholderShader final : public FragmentShader {
+ public:
+  explicit PlaceholderShader(const char* step) : step_(step) {}
+  vec4 shade(const Fragment&, ShadingCounters&) const override {
+    lab_placeholder(step_);
+    return vec4(0.0f, 0.0f, 0.0f, 1.0f);
+  }
+
+ private:
+  const char* step_;
+};
+
 }  // namespace
 
-Frame render_scene(const Scene& scene, const RenderOptions& options) {
+Frame render_scene(const Scene& scene, const RenderOptions& options) { return render_scene(scene, options, Frame{}); }
+
+Frame render_scene(const Scene& scene, const RenderOptions& options, Frame&& previous) {
   const auto frame_start = Clock::now();
   const int width = options.width > 0 ? options.width : scene.width;
   const int height = options.height > 0 ? options.height : scene.height;
@@ -157,9 +176,27 @@ Frame render_scene(const Scene& scene, const RenderOptions& options) {
   main_pass.projection = projection;
   main_pass.clear_color = options.output == FrameOutput::Color ? scene.background : vec4(0.0f);
   std::vector<std::unique_ptr<FragmentShader>> shaders;
+  // Lecture spheres take their uvs from lab 01's sphere_uv, the reference's too: then a student
+  // body that computes what the reference does gives the reference's image bit for bit.
+  const SphereUvFunction sphere_uv = uv_mapping::functions(options.pipeline.labs).sphere_uv;
+  const bool student_sphere_uv = sphere_uv != &uv_mapping::reference::sphere_uv;
+  std::vector<std::unique_ptr<Mesh>> lab_meshes;
   for (const Object* object : visible) {
     const Material& material = scene.materials[std::size_t(object->material)];
-    if (options.output != FrameOutput::Color) {
+    const Mesh* mesh = object->mesh.get();
+    const char* unfinished_step = nullptr;
+    if (mesh->lecture_sphere) {
+      auto copy = std::make_unique<Mesh>(*mesh);
+      reset_placeholder();
+      copy->uvs = lab_sphere_uvs(*mesh, sphere_uv);
+      if (placeholder_hit()) unfinished_step = placeholder_step();
+      reset_placeholder();
+      if (student_sphere_uv) stats.resources_built.push_back("uvs " + mesh->name + " from the student's sphere_uv (L01.1)");
+      mesh = lab_meshes.emplace_back(std::move(copy)).get();
+    }
+    if (unfinished_step) {
+      shaders.push_back(std::make_unique<PlaceholderShader>(unfinished_step));
+    } else if (options.output != FrameOutput::Color) {
       shaders.push_back(std::make_unique<DebugShader>(scene, material, options.output, scene.camera.eye, labs));
     } else if (material.model == MaterialModel::Unlit) {
       shaders.push_back(std::make_unique<UnlitShader>(scene, material, labs));
@@ -168,7 +205,7 @@ Frame render_scene(const Scene& scene, const RenderOptions& options) {
           std::make_unique<BlinnPhongShader>(scene, material, shaded_lights, scene.camera.eye, labs));
     }
     DrawCall draw;
-    draw.mesh = object->mesh.get();
+    draw.mesh = mesh;
     draw.model = object->transform;
     draw.shader = shaders.back().get();
     draw.cull = material.cull;
@@ -179,13 +216,17 @@ Frame render_scene(const Scene& scene, const RenderOptions& options) {
     main_pass.draws.push_back(draw);
   }
   // The pass clears every tile itself (in parallel, while the tile is in cache), so the target
-  // needs no fill first: depth comes from this thread's buffer of the last frame, and the color
-  // buffer becomes the frame's image without a copy (what color_image() would return).
+  // needs no fill first: depth comes from this thread's buffer of the last frame (kept, so a
+  // stream of frames allocates no depth buffer), and the color buffer becomes the frame's image
+  // without a copy (what color_image() would return).
   thread_local std::vector<float> depth_buffer;
   RenderTarget target;
   target.width = std::max(width, 0);
   target.height = std::max(height, 0);
   const std::size_t pixels = std::size_t(target.width) * std::size_t(target.height);
+  // Every pixel is overwritten by its tile's clear, so a recycled buffer of the right size is
+  // used as it is (a resize would zero-fill 16 bytes per pixel on one thread first).
+  target.color = std::move(previous.image.pixels);
   target.color.resize(pixels);
   depth_buffer.resize(pixels);
   target.depth.swap(depth_buffer);

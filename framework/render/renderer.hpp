@@ -49,6 +49,11 @@ struct Frame {
 
 Frame render_scene(const Scene& scene, const RenderOptions& options);
 
+// The same, reusing the image buffer of an earlier frame (moved in): a stream of frames of one
+// size then neither allocates nor zero-fills a color buffer per frame, as a GL application keeps
+// its framebuffer. The result does not depend on what `previous` held.
+Frame render_scene(const Scene& scene, const RenderOptions& options, Frame&& previous);
+
 // The statistics as JSON text (the `texel render --stats` output).
 std::string frame_stats_json(const FrameStats& stats, const Scene& scene, const RenderOptions& options);
 

@@ -48,6 +48,7 @@ std::string frame_stats_json(const FrameStats& stats, const Scene& scene, const 
   labs["uv_mapping"] = to_string(options.pipeline.labs.uv_mapping);
   labs["perspective"] = to_string(options.pipeline.labs.perspective);
   labs["mipmap"] = to_string(options.pipeline.labs.mipmap);
+  for (const auto& [marker, impl] : options.pipeline.labs.steps) labs["steps"][marker] = to_string(impl);
 
   const nlohmann::json out = {
       {"scene", scene.source},

@@ -179,4 +179,20 @@ inline vec4 compose_sample(const Labs& labs, const Texture2D& texture, const Sam
 vec4 sample_texture_all_reference(const Texture2D& texture, const Sampler& sampler, vec2 uv, vec2 duv_dx, vec2 duv_dy,
                                   ShadingCounters& counters, SampleTrace* trace);
 
+// Which instruction set the batched all-reference sampler uses for its coordinate arithmetic.
+// Best (the default) is the widest this CPU has; Portable is the per-fragment kernels in a
+// loop. Every choice gives the same bits (a choice the CPU lacks falls back to Portable).
+enum class SamplerBatchIsa { Best, Portable, Avx2 };
+
+// sample_texture_batch with every lab's reference body inlined, beside the one above. Declared
+// weak where the compiler allows it: a program linked without the fused reference (a grading
+// runner for lab 01 or 03) sees a null address, and sample_texture_batch then samples fragment
+// by fragment through sample_texture.
+#if defined(__GNUC__) && defined(__ELF__)
+[[gnu::weak]]
+#endif
+void sample_texture_all_reference(const Texture2D& texture, const Sampler& sampler, const Fragment* fragments,
+                                  int count, vec4* colors, ShadingCounters& counters,
+                                  SamplerBatchIsa isa = SamplerBatchIsa::Best);
+
 }  // namespace texel

@@ -65,8 +65,8 @@ const mipmap::Functions* const kReference03 = &mipmap::functions(LabImpl::Refere
 
 SamplingLabs SamplingLabs::from(const LabSelection& selection) {
   SamplingLabs labs;
-  labs.uv_mapping = &uv_mapping::functions(selection.uv_mapping);
-  labs.mipmap = &mipmap::functions(selection.mipmap);
+  labs.uv_mapping = &uv_mapping::functions(selection);
+  labs.mipmap = &mipmap::functions(selection);
   return labs;
 }
 
@@ -77,6 +77,21 @@ vec4 sample_texture(const Texture2D& texture, const Sampler& sampler, vec2 uv, v
     return sample_texture_all_reference(texture, sampler, uv, duv_dx, duv_dy, counters, trace);
   }
   return sample_through_tables(texture, sampler, uv, duv_dx, duv_dy, labs, counters, trace);
+}
+
+void sample_texture_batch(const Texture2D& texture, const Sampler& sampler, const Fragment* fragments, int count,
+                          vec4* colors, const SamplingLabs& labs, ShadingCounters& counters) {
+  // The batched reference sampler, when linked (its address is null where it is not).
+  const auto batched = static_cast<void (*)(const Texture2D&, const Sampler&, const Fragment*, int, vec4*,
+                                            ShadingCounters&, SamplerBatchIsa)>(&sample_texture_all_reference);
+  if (labs.uv_mapping == kReference01 && labs.mipmap == kReference03 && batched != nullptr) {
+    batched(texture, sampler, fragments, count, colors, counters, SamplerBatchIsa::Best);
+    return;
+  }
+  for (int i = 0; i < count; ++i) {
+    const Fragment& f = fragments[i];
+    colors[i] = sample_texture(texture, sampler, f.uv, f.duv_dx, f.duv_dy, labs, counters);
+  }
 }
 
 }  // namespace texel

@@ -37,4 +37,10 @@ struct SampleTrace {
 vec4 sample_texture(const Texture2D& texture, const Sampler& sampler, vec2 uv, vec2 duv_dx, vec2 duv_dy,
                     const SamplingLabs& labs, ShadingCounters& counters, SampleTrace* trace = nullptr);
 
+// sample_texture at fragments[i].uv with fragments[i].duv_dx and duv_dy into colors[i], for
+// i < count: the same colors and counters as calling it on each fragment in order. With every
+// lab on the reference, the per-fragment coordinate arithmetic runs on several fragments at once.
+void sample_texture_batch(const Texture2D& texture, const Sampler& sampler, const Fragment* fragments, int count,
+                          vec4* colors, const SamplingLabs& labs, ShadingCounters& counters);
+
 }  // namespace texel

@@ -30,4 +30,8 @@ struct Functions {
 
 const Functions& functions(LabImpl impl);
 
+// The table for a selection that may choose single steps (`--lab L0N.K=student`): each
+// function from the body its step runs. All-reference gives functions(LabImpl::Reference).
+const Functions& functions(const LabSelection& selection);
+
 }  // namespace texel::uv_mapping

@@ -56,6 +56,8 @@ TEXEL_FLOAT4_INLINE vec4 to_vec4(Float4 a) {
   _mm_storeu_ps(&out.x, a.v);
   return out;
 }
+// Writes the lanes to memory directly (no vec4 return value in two registers to reassemble).
+TEXEL_FLOAT4_INLINE void store(vec4& out, Float4 a) { _mm_storeu_ps(&out.x, a.v); }
 TEXEL_FLOAT4_INLINE Float4 set(float a, float b, float c, float d) { return {_mm_setr_ps(a, b, c, d)}; }
 TEXEL_FLOAT4_INLINE Float4 splat(float a) { return {_mm_set1_ps(a)}; }
 TEXEL_FLOAT4_INLINE Float4 operator+(Float4 a, Float4 b) { return {_mm_add_ps(a.v, b.v)}; }
@@ -70,9 +72,6 @@ template <int I>
 TEXEL_FLOAT4_INLINE Float4 broadcast(Float4 a) {  // pshufd: one instruction, the source kept
   return {_mm_castsi128_ps(_mm_shuffle_epi32(_mm_castps_si128(a.v), _MM_SHUFFLE(I, I, I, I)))};
 }
-// (a0, a1, b0, b1) and (a2, a3, b2, b3).
-TEXEL_FLOAT4_INLINE Float4 low_halves(Float4 a, Float4 b) { return {_mm_movelh_ps(a.v, b.v)}; }
-TEXEL_FLOAT4_INLINE Float4 high_halves(Float4 a, Float4 b) { return {_mm_movehl_ps(b.v, a.v)}; }
 // (a0, b0, a1, b1) and (a2, b2, a3, b3).
 TEXEL_FLOAT4_INLINE Float4 interleave_low(Float4 a, Float4 b) { return {_mm_unpacklo_ps(a.v, b.v)}; }
 TEXEL_FLOAT4_INLINE Float4 interleave_high(Float4 a, Float4 b) { return {_mm_unpackhi_ps(a.v, b.v)}; }
@@ -103,7 +102,6 @@ TEXEL_FLOAT4_INLINE Int4 operator&(Int4 a, Int4 b) { return {_mm_and_si128(a.v, 
 // All bits set where the comparison holds (signed), else 0.
 TEXEL_FLOAT4_INLINE Int4 mask_equal(Int4 a, Int4 b) { return {_mm_cmpeq_epi32(a.v, b.v)}; }
 TEXEL_FLOAT4_INLINE Int4 mask_greater(Int4 a, Int4 b) { return {_mm_cmpgt_epi32(a.v, b.v)}; }
-TEXEL_FLOAT4_INLINE void store(Int4 a, std::int32_t (&out)[4]) { _mm_storeu_si128(reinterpret_cast<__m128i*>(out), a.v); }
 
 #else  // the portable lanes: the same operations one lane at a time
 
@@ -127,6 +125,7 @@ TEXEL_FLOAT4_INLINE Float4 load(const vec4& t) { return {{t.x, t.y, t.z, t.w}}; 
 TEXEL_FLOAT4_INLINE Float4 load_texel(const vec4& t) { return load(t); }
 TEXEL_FLOAT4_INLINE Float4 pair_of(vec2 a, vec2 b) { return {{a.x, a.y, b.x, b.y}}; }
 TEXEL_FLOAT4_INLINE vec4 to_vec4(Float4 a) { return {a.v[0], a.v[1], a.v[2], a.v[3]}; }
+TEXEL_FLOAT4_INLINE void store(vec4& out, Float4 a) { out = to_vec4(a); }
 TEXEL_FLOAT4_INLINE Float4 set(float a, float b, float c, float d) { return {{a, b, c, d}}; }
 TEXEL_FLOAT4_INLINE Float4 splat(float a) { return {{a, a, a, a}}; }
 TEXEL_FLOAT4_INLINE Float4 operator+(Float4 a, Float4 b) {
@@ -148,8 +147,6 @@ template <int I>
 TEXEL_FLOAT4_INLINE Float4 broadcast(Float4 a) {
   return splat(a.v[I]);
 }
-TEXEL_FLOAT4_INLINE Float4 low_halves(Float4 a, Float4 b) { return {{a.v[0], a.v[1], b.v[0], b.v[1]}}; }
-TEXEL_FLOAT4_INLINE Float4 high_halves(Float4 a, Float4 b) { return {{a.v[2], a.v[3], b.v[2], b.v[3]}}; }
 TEXEL_FLOAT4_INLINE Float4 interleave_low(Float4 a, Float4 b) { return {{a.v[0], b.v[0], a.v[1], b.v[1]}}; }
 TEXEL_FLOAT4_INLINE Float4 interleave_high(Float4 a, Float4 b) { return {{a.v[2], b.v[2], a.v[3], b.v[3]}}; }
 TEXEL_FLOAT4_INLINE Float4 repeat_low_pair(Float4 a) { return {{a.v[0], a.v[1], a.v[0], a.v[1]}}; }
@@ -192,7 +189,6 @@ TEXEL_FLOAT4_INLINE Int4 mask_equal(Int4 a, Int4 b) {
 TEXEL_FLOAT4_INLINE Int4 mask_greater(Int4 a, Int4 b) {
   return int_lanes([&](int i) { return a.v[i] > b.v[i] ? -1 : 0; });
 }
-TEXEL_FLOAT4_INLINE void store(Int4 a, std::int32_t (&out)[4]) { std::memcpy(out, a.v, sizeof out); }
 
 #endif
 

@@ -34,8 +34,8 @@ constexpr float kIntegerFloat = 16777216.0f;
 constexpr float kPeriodicLimit = 1073741824.0f;
 
 // min/max rather than std::clamp: they compile to minss/maxss, without branches.
-// lo first: std::max(lo, NaN) is lo, so a NaN coordinate from unfinished lab code reads a valid
-// texel instead of an index computed from INT_MIN.
+// lo first: std::max(lo, NaN) is lo, so a NaN coordinate (from unfinished lab code) reads a
+// valid texel instead of an index computed from INT_MIN.
 TEXEL_KERNEL float clamp_float(float x, float lo, float hi) { return std::min(std::max(lo, x), hi); }
 
 // floor for |x| < 2^31: truncate, then step down for negative non-integers. No libm call.
@@ -72,13 +72,14 @@ TEXEL_KERNEL vec2 prepare(vec2 uv) {
   return {prepare<U>(uv.x), prepare<V>(uv.y)};
 }
 
-// reduce_periodic on four lanes at once, with the same operations: the floor is the
-// truncation t minus 1 where the lane is below t (then |x| < 2^23, so t - 1 is exact, as is
-// the integer fast_floor converts back).
+// reduce_periodic on four lanes at once, with the same operations: clamp_float's min and max
+// (in its operand order, so a NaN lane becomes -2^30 too), and as the floor the truncation t
+// minus 1 where the lane is below t (then |x| < 2^23, so t - 1 is exact, as is the integer
+// fast_floor converts back).
 template <int Period>
 TEXEL_KERNEL simd::Float4 reduce_periodic(simd::Float4 u) {
   using namespace simd;
-  const Float4 bounded = min_of(max_of(u, splat(-kPeriodicLimit)), splat(kPeriodicLimit));
+  const Float4 bounded = min_of(max_of(splat(-kPeriodicLimit), u), splat(kPeriodicLimit));
   if constexpr (Period == 1) {
     const Float4 truncated = to_float(truncate(bounded));
     return bounded - (truncated - one_where_less(bounded, truncated));
@@ -210,7 +211,9 @@ TEXEL_KERNEL TapOffsets tap_offsets(simd::Int4 low, simd::Int4 high, simd::Int4 
   // In 64-bit lanes: row j * width (pmuludq multiplies lanes 0 and 2, here j and width) and
   // column i, both times 16. Indices are never negative, so unsigned arithmetic is exact.
   const __m128i low_lanes = _mm_set_epi32(0, -1, 0, -1);
-  const auto rows = [&](__m128i taps) { return _mm_slli_epi64(_mm_mul_epu32(_mm_srli_epi64(taps, 32), sizes.v), kTexelShift); };
+  const auto rows = [&](__m128i taps) {
+    return _mm_slli_epi64(_mm_mul_epu32(_mm_srli_epi64(taps, 32), sizes.v), kTexelShift);
+  };
   const auto columns = [&](__m128i taps) { return _mm_slli_epi64(_mm_and_si128(taps, low_lanes), kTexelShift); };
   const __m128i row0 = rows(low.v), row1 = rows(high.v), column0 = columns(low.v), column1 = columns(high.v);
   const __m128i t00 = _mm_add_epi64(row0, column0), t10 = _mm_add_epi64(row0, column1);
@@ -297,6 +300,14 @@ TEXEL_KERNEL simd::Float4 bilinear_lanes(const TextureLevel& level, vec2 prepare
                            load(texel_or_border(level, s.second, t.second, wrap)));
     }
   }
+}
+
+// A whole bilinear lookup with repeat on both axes, the coordinate reduced on all lanes at
+// once (the same bits as prepare<Repeat, Repeat> and bilinear<Repeat, Repeat>).
+TEXEL_KERNEL simd::Float4 bilinear_repeat_at(const TextureLevel& level, vec2 uv) {
+  simd::Float4 color, unused;
+  bilinear_repeat<false>(level, level, reduce_periodic<1>(simd::pair_of(uv, uv)), color, unused);
+  return color;
 }
 
 template <Wrap U, Wrap V>

@@ -58,6 +58,7 @@ vec4 lookup_nearest(const TextureLevel& level, vec2 uv, const WrapModes& wrap) {
 }
 
 vec4 lookup_bilinear(const TextureLevel& level, vec2 uv, const WrapModes& wrap) {
+  if (wrap.u == Wrap::Repeat && wrap.v == Wrap::Repeat) return simd::to_vec4(kernels::bilinear_repeat_at(level, uv));
   return kernels::with_wrap_pair(wrap.u, wrap.v, [&]<Wrap U, Wrap V>() TEXEL_KERNEL_LAMBDA {
     return kernels::bilinear<U, V>(level, kernels::prepare<U, V>(uv), wrap);
   });

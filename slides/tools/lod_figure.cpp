@@ -6,7 +6,8 @@
 // "mip_mode": "none": then only scale_factor and level_of_detail run).
 //
 //   mipmap_lod_figure SCENE.json -o OUT.png [--lab mipmap=student] [--quantity lambda|level|probes]
-//                     [--width W] [--height H] [--min L] [--max L]
+//                     [--width W] [--height H] [--min L] [--max L] [--no-contours]
+// Lambda is drawn with dark contour lines where floor(lambda) changes (the level boundaries).
 #include <cmath>
 #include <filesystem>
 #include <iostream>
@@ -32,29 +33,49 @@ float quantity_of(const vec4& lod, const std::string& quantity) {
   return lod.y;
 }
 
+// Probe counts 1, 2, 4, 8, 16 take the ramp's colors of 0+, 2, 4, 6, 8; levels start at 0+ (a
+// level is never "magnified").
 vec4 color_of(float value, const std::string& quantity, float low) {
-  if (quantity == "probes") return figures::lambda_color(std::log2(std::max(value, 1.0f)) * 2.0f);  // 1, 2, 4, 8, 16
+  if (quantity == "probes") return figures::lambda_color(std::max(2.0f * std::log2(std::max(value, 1.0f)), 1e-6f));
+  if (quantity == "level") return figures::lambda_color(std::max(value, 1e-6f));
   return figures::lambda_color(value, low);
 }
 
+// The legend: a bar of the ramp over [low, high] with labelled ticks (for probes, a log2 axis
+// with ticks at 1, 2, 4, 8, 16).
 void draw_legend(Canvas& canvas, int top, float low, float high, const std::string& quantity) {
+  const bool probes = quantity == "probes";
+  const float axis_low = probes ? 0.0f : low, axis_high = probes ? 4.0f : high;
   const int margin = 16, bar_height = 14;
   const int width = canvas.image.width - 2 * margin;
   for (int i = 0; i < width; ++i) {
-    const float value = low + (high - low) * (float(i) + 0.5f) / float(width);
-    canvas.fill(margin + i, top, 1, bar_height, color_of(value, quantity, low));
+    const float t = axis_low + (axis_high - axis_low) * (float(i) + 0.5f) / float(width);
+    canvas.fill(margin + i, top, 1, bar_height, color_of(probes ? std::exp2(t) : t, quantity, low));
   }
-  // Ticks at whole numbers (powers of two for probes), labelled below the bar.
-  const float step = std::max(1.0f, std::round((high - low) / 12.0f));
-  for (float t = std::ceil(low / step) * step; t <= high + 1e-4f; t += step) {
-    if (quantity == "probes" && std::exp2(std::round(std::log2(std::max(t, 1.0f)))) != t) continue;
-    const int x = margin + int(std::round((t - low) / (high - low) * float(width)));
+  const float step = probes ? 1.0f : std::max(1.0f, std::round((axis_high - axis_low) / 12.0f));
+  for (float t = std::ceil(axis_low / step) * step; t <= axis_high + 1e-4f; t += step) {
+    const int x = margin + int(std::round((t - axis_low) / (axis_high - axis_low) * float(width)));
     canvas.fill(x, top - 3, 1, bar_height + 6, figures::kInk);
-    const std::string label = figures::number_text(t);
-    canvas.text(x - Canvas::text_width(label) / 2, top + bar_height + 6, label, figures::kInk);
+    const std::string label = figures::number_text(probes ? std::exp2(t) : t);
+    canvas.text(std::clamp(x - Canvas::text_width(label) / 2, 2, canvas.image.width - Canvas::text_width(label) - 2),
+                top + bar_height + 6, label, figures::kInk);
   }
-  // What is shown: the lambda glyph (or nothing for level/probes) at the left.
-  if (quantity == "lambda") canvas.text(margin, top - 16, "L", figures::kInk);
+  if (quantity == "lambda") canvas.text(margin, top - 16, "L", figures::kInk);  // the lambda glyph
+}
+
+// Darkens the pixels where floor(lambda) changes from the neighbour on the left or above: the
+// level boundaries as contour lines.
+void draw_contours(Canvas& canvas, const Image& lod) {
+  auto level_at = [&](int x, int y) { return std::floor(lod.at(x, y).y); };
+  for (int y = 1; y < lod.height; ++y) {
+    for (int x = 1; x < lod.width; ++x) {
+      if (!(lod.at(x, y).w >= 1.0f && lod.at(x - 1, y).w >= 1.0f && lod.at(x, y - 1).w >= 1.0f)) continue;
+      if (level_at(x, y) != level_at(x - 1, y) || level_at(x, y) != level_at(x, y - 1)) {
+        vec4& c = canvas.image.at(x, y);
+        c = vec4(vec3(c) * 0.55f, 1.0f);
+      }
+    }
+  }
 }
 
 }  // namespace
@@ -65,6 +86,7 @@ int main(int argc, char** argv) {
   std::vector<std::string> lab_choices;
   int width = 0, height = 0;
   float low = -3.0f, high = 8.0f;
+  bool contours = true;
   app.add_option("scene", scene_path, "Scene file (JSON)")->required();
   app.add_option("-o,--output", output, "Output PNG");
   app.add_option("--lab", lab_choices, "Which body a lab runs: NAME=student|reference (repeatable)");
@@ -73,8 +95,8 @@ int main(int argc, char** argv) {
   app.add_option("--height", height, "Render height (default: the scene's)")->check(CLI::Range(1, 8192));
   app.add_option("--min", low, "Lowest value of the legend");
   app.add_option("--max", high, "Highest value of the legend");
+  app.add_flag("!--no-contours", contours, "No contour lines at whole lambdas");
   CLI11_PARSE(app, argc, argv);
-  if (quantity == "probes") low = 1.0f, high = std::max(high, 16.0f);
   if (quantity == "level") low = 0.0f;
   if (!(high > low)) {
     std::cerr << "mipmap_lod_figure: --max must exceed --min\n";
@@ -106,6 +128,7 @@ int main(int argc, char** argv) {
         }
       }
     }
+    if (quantity == "lambda" && contours) draw_contours(canvas, lod);
     draw_legend(canvas, lod.height + 20, low, high, quantity);
 
     const std::filesystem::path parent = std::filesystem::path(output).parent_path();

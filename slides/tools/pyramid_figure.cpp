@@ -71,7 +71,7 @@ int main(int argc, char** argv) {
 
     Texture2D texture(source->name(), source->base());
     reset_placeholder();
-    texture.ensure_pyramid(mipmap::functions(labs.mipmap).downsample);
+    texture.ensure_pyramid(mipmap::functions(labs).downsample);
     const bool stub = placeholder_hit();
 
     // Box sizes: the base level's box is `size` pixels high with the texture's aspect.
@@ -107,7 +107,7 @@ int main(int argc, char** argv) {
     if (!parent.empty()) std::filesystem::create_directories(parent);
     write_png(output, canvas.image, ColorEncoding::Linear);  // display colors already
     std::cout << "wrote " << output << " (" << levels << " levels of " << texture.name() << ", built by the "
-              << to_string(labs.mipmap) << " downsample)\n";
+              << to_string(labs.step("L03.1")) << " downsample)\n";
     if (stub) std::cout << "L03.1 downsample is still a stub: its levels are magenta\n";
     return 0;
   } catch (const InputError& error) {

@@ -49,8 +49,8 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/mistakes)
       "nearest_round                    L01.4 round instead of floor"
       "nearest_truncate                 L01.4 truncation toward zero"
       "bilinear_no_half_texel           L01.5 half-texel offset missing"
-      "bilinear_truncate                L01.5 truncation toward zero")
-  # mistakes/bilinear_weights_swapped.cpp is not named by the judge yet (issue 3 left open).
+      "bilinear_truncate                L01.5 truncation toward zero"
+      "bilinear_weights_swapped         L01.5 bilinear weights swapped")
   foreach(entry IN LISTS uv_mapping_planted_mistakes)
     string(REGEX MATCH "^([a-z0-9_]+) +(L01\\.[0-9]) (.+)$" matched "${entry}")
     texel_add_mistake_check(LAB uv_mapping NAME ${CMAKE_MATCH_1} SOURCE tests/01_uv_mapping/mistakes/${CMAKE_MATCH_1}.cpp

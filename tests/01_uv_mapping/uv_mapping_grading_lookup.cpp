@@ -40,7 +40,8 @@ const char* step_hint(Filter filter) { return filter == Filter::Nearest ? kNeare
 enum class Variant {
   Correct,
   // nearest
-  Round,
+  Round,        // std::round: halves away from zero
+  RoundHalfUp,  // floor(x + 1/2)
   HalfTexel,
   ScaleMinusOne,
   // bilinear
@@ -69,7 +70,7 @@ dvec4 fetch(const TextureLevel& level, long long i, long long j, const WrapModes
 dvec4 nearest_model(const TextureLevel& level, vec2 uv, const WrapModes& wrap, Variant variant, dvec2 shift) {
   const double w = level.width, h = level.height;
   double x = double(uv.x) * w, y = double(uv.y) * h;
-  if (variant == Variant::Round) {
+  if (variant == Variant::RoundHalfUp) {
     x += 0.5;
     y += 0.5;
   } else if (variant == Variant::HalfTexel) {
@@ -81,17 +82,19 @@ dvec4 nearest_model(const TextureLevel& level, vec2 uv, const WrapModes& wrap, V
   }
   x += shift.x;
   y += shift.y;
-  const bool truncate = variant == Variant::Truncate;
-  const long long i = to_index(truncate ? std::trunc(x) : std::floor(x));
-  const long long j = to_index(truncate ? std::trunc(y) : std::floor(y));
-  return fetch(level, i, j, wrap, variant == Variant::VFlipped);
+  auto integer = [variant](double t) {
+    if (variant == Variant::Truncate) return std::trunc(t);
+    if (variant == Variant::Round) return std::round(t);
+    return std::floor(t);
+  };
+  return fetch(level, to_index(integer(x)), to_index(integer(y)), wrap, variant == Variant::VFlipped);
 }
 
-dvec4 bilinear_model(const TextureLevel& level, vec2 uv, const WrapModes& wrap, Variant variant) {
-  if (variant == Variant::NearestInstead) return nearest_model(level, uv, wrap, Variant::Correct, dvec2(0.0));
+dvec4 bilinear_model(const TextureLevel& level, vec2 uv, const WrapModes& wrap, Variant variant, dvec2 shift) {
+  if (variant == Variant::NearestInstead) return nearest_model(level, uv, wrap, Variant::Correct, shift);
   const double offset = variant == Variant::NoHalfTexel ? 0.0 : (variant == Variant::HalfTexelAdded ? 0.5 : -0.5);
-  const double x = double(uv.x) * level.width + offset;
-  const double y = double(uv.y) * level.height + offset;
+  const double x = double(uv.x) * level.width + offset + shift.x;
+  const double y = double(uv.y) * level.height + offset + shift.y;
   const bool truncate = variant == Variant::Truncate;
   const double fi = truncate ? std::trunc(x) : std::floor(x);
   const double fj = truncate ? std::trunc(y) : std::floor(y);
@@ -153,12 +156,21 @@ double bilinear_tolerance(const LookupInputs& in, const LookupCase& c, double te
   return color + texel * bilinear_slope(in.levels[std::size_t(c.level)], c.uv, c.wrap);
 }
 
-bool bilinear_matches(const LookupInputs& in, const LookupCase& c, Variant variant, const double* result, double tol) {
-  const dvec4 want = bilinear_model(in.levels[std::size_t(c.level)], c.uv, c.wrap, variant);
-  for (int k = 0; k < 4; ++k) {
-    if (!(std::abs(result[k] - want[k]) <= tol)) return false;
+// Whether `result` is `variant`'s answer. The correct blend is continuous in uv, so the
+// tolerance covers a texel coordinate off by `texel`; the wrong versions may jump (at texel
+// centers, at 0), so they are also evaluated that far to either side.
+bool bilinear_matches(const LookupInputs& in, const LookupCase& c, Variant variant, const double* result, double tol,
+                      double texel) {
+  const TextureLevel& level = in.levels[std::size_t(c.level)];
+  for (const double sx : window(c.uv.x, level.width, texel)) {
+    for (const double sy : window(c.uv.y, level.height, texel)) {
+      const dvec4 want = bilinear_model(level, c.uv, c.wrap, variant, {sx, sy});
+      bool all = true;
+      for (int k = 0; k < 4; ++k) all = all && std::abs(result[k] - want[k]) <= tol;
+      if (all) return true;
+    }
   }
-  return true;
+  return false;
 }
 
 // "= texel (i, j)" when a color is exactly one texel of the level (or the border color).
@@ -190,6 +202,9 @@ const Candidate kNearestWrongs[] = {
     {Variant::Round,
      "round instead of floor: the nearest texel is floor(u * W), because texel i covers [i / W, (i + 1) / W); "
      "rounding u * W (or adding 1/2 before floor) picks the next texel for half of every texel"},
+    {Variant::RoundHalfUp,
+     "round instead of floor: the nearest texel is floor(u * W), because texel i covers [i / W, (i + 1) / W); "
+     "adding 1/2 before floor (rounding) picks the next texel for half of every texel"},
     {Variant::Truncate,
      "truncation toward zero: int(x) turns -0.3 into 0, but u * W = -0.3 lies in texel -1 (then wrapped); use "
      "std::floor before converting to int"},
@@ -293,7 +308,7 @@ GradedTest lookup_test(std::string id, Filter filter, std::string title, LookupC
         const double* s = mine->data() + 4 * k;
         all = nearest ? nearest_matches(in, in.cases[k], candidate.variant, s, texel)
                       : bilinear_matches(in, in.cases[k], candidate.variant, s,
-                                         bilinear_tolerance(in, in.cases[k], texel, color));
+                                         bilinear_tolerance(in, in.cases[k], texel, color), texel);
       }
       if (all) {
         mistake = candidate.name;

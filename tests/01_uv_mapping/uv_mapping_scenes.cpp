@@ -25,9 +25,9 @@ const char* const kInterpolateUvScene = R"scene({
   },
   "objects": [
     {"name": "cube", "mesh": {"primitive": "cube"}, "material": "corner",
-     "transform": {"translate": [-1.3, 0, 0], "rotate_degrees": [25, 35, 0], "scale": 0.75}},
+     "transform": {"translate": [-1.25, 0, 0], "rotate_degrees": [25, 35, 0], "scale": 0.7}},
     {"name": "quad", "mesh": {"primitive": "quad", "uv_scale": [2, 1.5], "uv_offset": [-0.5, -0.25]}, "material": "corner",
-     "transform": {"translate": [1.3, 0, 0], "rotate_degrees": [0, -20, 15], "scale": 0.9}}
+     "transform": {"translate": [1.25, 0, 0], "rotate_degrees": [0, -20, 15], "scale": 0.8}}
   ]
 }
 )scene";

@@ -89,13 +89,16 @@ struct FailedCase {
 };
 
 // Collects the failures of one test and turns them into the Markdown message.
+// With `spread` (for pixels), the cases shown are spread over all failures instead of being
+// the first ones (which would all lie in one row of the image).
 class Report {
  public:
-  Report(std::string step, std::string function) : step_(std::move(step)), function_(std::move(function)) {}
+  Report(std::string step, std::string function, bool spread = false)
+      : step_(std::move(step)), function_(std::move(function)), spread_(spread) {}
 
   void fail(std::size_t index, FailedCase failure) {
     failing_.push_back(index);
-    if (shown_.size() < kShownCases) shown_.push_back(std::move(failure));
+    if (spread_ || shown_.size() < kShownCases) shown_.push_back(std::move(failure));
   }
   bool passed() const { return failing_.empty(); }
   const std::vector<std::size_t>& failing() const { return failing_; }
@@ -104,9 +107,11 @@ class Report {
     std::ostringstream out;
     out << "**" << step_ << " " << function_ << "**: " << failing_.size() << " of " << total_cases << " " << what
         << " wrong";
-    if (failing_.size() > shown_.size()) out << " (the first " << shown_.size() << " shown)";
+    const std::size_t shown = std::min(shown_.size(), kShownCases);
+    if (failing_.size() > shown) out << (spread_ ? " (" : " (the first ") << shown << " shown)";
     out << ".\n\n| input | expected | yours |\n|---|---|---|\n";
-    for (const FailedCase& failure : shown_) {
+    for (std::size_t n = 0; n < shown; ++n) {
+      const FailedCase& failure = shown_[spread_ ? n * shown_.size() / shown : n];
       out << "| " << failure.input << " | " << failure.expected << " | " << failure.actual << " |\n";
     }
     out << "\n**Hint:** " << hint;
@@ -118,6 +123,7 @@ class Report {
   std::string step_;
   std::string function_;
   std::vector<std::size_t> failing_;
+  bool spread_ = false;
   std::vector<FailedCase> shown_;
 };
 

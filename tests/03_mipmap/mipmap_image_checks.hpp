@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "framework/core/error.hpp"
+#include "framework/image/color.hpp"
 #include "framework/render/renderer.hpp"
 #include "framework/scene/scene_loader.hpp"
 #include "framework/texture/procedural.hpp"
@@ -245,15 +246,24 @@ inline Image render(const Scene& scene, LabImpl impl, FrameOutput output) {
 // Per-pixel level of detail
 // =============================================================================================
 
-// A false-color ramp for lambda in report images: dark blue for magnification, then green,
-// yellow, red, white as lambda grows to 10.
+// A false-color ramp for lambda in report images, the same stops as the slides' figures
+// (slides/tools/mipmap_figure_canvas.hpp): blues for magnification, then one hue per whole
+// level from cyan at 0 to white at 8. Values are display colors (reports are PNGs written with
+// sRGB encoding, so they are decoded here to come out as these colors).
 inline vec4 lambda_color(float lambda) {
   if (!std::isfinite(lambda)) return vec4(1.0f, 0.0f, 1.0f, 1.0f);
-  if (lambda <= 0.0f) return vec4(0.05f, 0.1f, 0.3f + 0.05f * std::max(lambda, -4.0f), 1.0f);
-  static const vec3 stops[] = {{0.0f, 0.5f, 0.2f}, {0.9f, 0.9f, 0.1f}, {0.9f, 0.2f, 0.1f}, {1.0f, 1.0f, 1.0f}};
-  const float t = std::min(lambda, 9.999f) / 10.0f * 3.0f;
-  const int k = int(t);
-  return vec4(glm::mix(stops[k], stops[k + 1], t - float(k)), 1.0f);
+  vec3 c;
+  if (lambda <= 0.0f) {
+    c = glm::mix(vec3(0.20f, 0.35f, 0.85f), vec3(0.04f, 0.06f, 0.25f), std::clamp(-lambda / 4.0f, 0.0f, 1.0f));
+  } else {
+    static const vec3 stops[] = {{0.30f, 0.85f, 0.95f}, {0.15f, 0.75f, 0.55f}, {0.35f, 0.80f, 0.20f},
+                                 {0.90f, 0.90f, 0.20f}, {0.98f, 0.60f, 0.15f}, {0.90f, 0.20f, 0.15f},
+                                 {0.85f, 0.20f, 0.65f}, {0.55f, 0.25f, 0.80f}, {1.00f, 1.00f, 1.00f}};
+    const float t = std::min(lambda, 7.999f);
+    const int k = int(t);
+    c = glm::mix(stops[k], stops[k + 1], t - float(k));
+  }
+  return srgb_to_linear(vec4(c, 1.0f));
 }
 
 inline Image lambda_image(const Image& lod) {
@@ -354,7 +364,7 @@ inline grading::GradedTest lod_band_test(std::string id, std::string title, Scen
     if (!derivatives) return malformed("L03.3", "reference: " + problem);
     const Image* lod = read_image(student, "lod", w, h, problem);
     if (!lod) return malformed("L03.3", problem);
-    Report report("L03.3", "level_of_detail (with L03.2 scale_factor)");
+    Report report("L03.3", "level_of_detail (with L03.2 scale_factor)", /*spread=*/true);
     std::size_t covered = 0;
     std::vector<std::size_t> pixels;  // of the failing cases, for the mistake search
     std::vector<std::size_t> rho_failures, lambda_failures;
@@ -397,10 +407,18 @@ inline grading::GradedTest lod_band_test(std::string id, std::string title, Scen
     Verdict verdict = failed_verdict(
         report.message(covered, "covered pixels", hint) + "\n\n(" + std::to_string(rho_failures.size()) +
             " pixels with rho outside the band, " + std::to_string(lambda_failures.size()) +
-            " with lambda wrong for their rho.) The failure images show lambda in false color, yours and the reference's.",
+            " with lambda wrong for their rho.) The failure images show lambda in false color, yours and the "
+            "reference's, and their difference (white: a level or more).",
         likely_mistake(all, variants));
-    verdict.images["student_lambda"] = lambda_image(*lod);
-    verdict.images["reference_lambda"] = lambda_image(*ref_lod);
+    verdict.images["student_lambda"] = enlarged(lambda_image(*lod), 2);
+    verdict.images["reference_lambda"] = enlarged(lambda_image(*ref_lod), 2);
+    // |lambda - reference lambda|, white at a difference of one level or more.
+    Image difference(w, h, vec4(0.0f, 0.0f, 0.0f, 1.0f));
+    for (std::size_t p = 0; p < difference.pixels.size(); ++p) {
+      const float d = std::abs(lod->pixels[p].y - ref_lod->pixels[p].y);
+      difference.pixels[p] = vec4(vec3(std::isfinite(d) ? std::min(d, 1.0f) : 1.0f), 1.0f);
+    }
+    verdict.images["difference_lambda"] = enlarged(difference, 2);
     return verdict;
   });
   return test;
@@ -499,8 +517,10 @@ inline grading::GradedTest filtered_image_test(std::string id, std::string title
             << ") differs from the reference by more than " << num(color_tolerance) << " at " << bad.size() << " of "
             << covered << " covered pixels (at most " << std::size_t(allowed_fraction * double(covered))
             << " allowed).\n\n| input | expected (reference) | yours |\n|---|---|---|\n";
-    for (std::size_t k = 0; k < std::min<std::size_t>(bad.size(), 5); ++k) {
-      const std::size_t p = bad[k];
+    // Up to five of the failing pixels, spread over the image rather than the first row.
+    const std::size_t shown = std::min<std::size_t>(bad.size(), 5);
+    for (std::size_t n = 0; n < shown; ++n) {
+      const std::size_t p = bad[n * bad.size() / shown];
       const vec4 sl = lod->pixels[p], rl = ref_lod->pixels[p];
       auto describe = [&](const vec4& c, const vec4& l) {
         std::string text = "color " + rgba_text(c) + ", rho " + num(l.x) + ", lambda " + num(l.y) + ", level " + num(l.z);
@@ -510,8 +530,8 @@ inline grading::GradedTest filtered_image_test(std::string id, std::string title
       message << "| " << pixel_text(int(p % std::size_t(w)), int(p / std::size_t(w))) << " | "
               << describe(ref_color->pixels[p], rl) << " | " << describe(color->pixels[p], sl) << " |\n";
     }
-    message << "\nWhere the difference comes from: " << lambda_wrong << " pixels have another lambda (steps L03.2, L03.3"
-            << (anisotropic ? ", L03.6" : "") << "), " << probes_wrong << " another probe count (L03.6), " << level_wrong
+    message << "\nWhere the difference comes from: " << lambda_wrong << " pixels have another lambda (steps "
+            << (anisotropic ? "L03.6, L03.3" : "L03.2, L03.3") << "), " << probes_wrong << " another probe count (L03.6), " << level_wrong
             << " another level or blend for the same lambda ("
             << (spec.kind == MipFilterKind::NearestLevel ? "L03.4" : "L03.5") << "), " << texel_wrong
             << " the same levels but other texels (the pyramid, L03.1)";
@@ -582,7 +602,8 @@ inline grading::GradedTest filtered_image_test(std::string id, std::string title
           {"probe count not clamped", "more probes than max_anisotropy were taken; N = min(⌈P_max / P_min⌉, max_anisotropy).",
            [&](std::size_t k) { return lod->pixels[bad[k]].w > float(probe_limit(facts.sampler.max_anisotropy)); }},
           {"rho not divided by N", "each probe's rho was P_max (the whole footprint) instead of P_max / N.",
-           [&](std::size_t k) {
+           // facts_at by copy: this block ends before likely_mistake calls the closure.
+           [&, facts_at](std::size_t k) {
              return !close(lod->pixels[bad[k]].x, ref_lod->pixels[bad[k]].x, 0.0, 1e-4) &&
                     close(lod->pixels[bad[k]].x, facts_at(k).p_max, 0.0, 1e-4);
            }},
@@ -591,9 +612,9 @@ inline grading::GradedTest filtered_image_test(std::string id, std::string title
     std::vector<std::size_t> all(bad.size());
     for (std::size_t k = 0; k < all.size(); ++k) all[k] = k;
     Verdict verdict = failed_verdict(message.str(), likely_mistake(all, variants));
-    verdict.images["student"] = displayable(*color);
-    verdict.images["reference"] = *ref_color;
-    verdict.images["difference"] = difference_image(*color, *ref_color, 4.0f);
+    verdict.images["student"] = enlarged(displayable(*color), 2);
+    verdict.images["reference"] = enlarged(*ref_color, 2);
+    verdict.images["difference"] = enlarged(difference_image(*color, *ref_color, 4.0f), 2);
     return verdict;
   });
   return test;

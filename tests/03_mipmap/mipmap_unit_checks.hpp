@@ -219,7 +219,9 @@ inline grading::GradedTest downsample_test(std::string id, std::string title,
       if (got.width != expected.width || got.height != expected.height) {
         report.fail(c, {input, "child " + size_text(expected.width, expected.height),
                         "child " + size_text(got.width, got.height) + (got.problem.empty() ? "" : " (" + got.problem + ")")});
-        if (got.width == (parent.width + 1) / 2 && got.height == (parent.height + 1) / 2) {
+        if (!got.problem.empty()) {
+          // Not a size at all: nothing to name.
+        } else if (got.width == (parent.width + 1) / 2 && got.height == (parent.height + 1) / 2) {
           size_mistakes[c] = "child size rounds up — the child is ⌊W/2⌋ × ⌊H/2⌋ (a 5 x 3 parent has a 2 x 1 child), "
                              "never less than 1.";
         } else if (got.width == 0 || got.height == 0) {

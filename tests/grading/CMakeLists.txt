@@ -12,6 +12,7 @@ target_link_libraries(texel_selftest_graded_objects PUBLIC texel_base)
 
 # Unit tests, with every lab's bodies (like lab_grader).
 add_executable(grading_unit_tests protocol_test.cpp judging_test.cpp sandbox_test.cpp judges_robustness_test.cpp
+               submission_build_test.cpp
                $<TARGET_OBJECTS:texel_selftest_graded_objects> $<TARGET_OBJECTS:texel_graded_tests_objects>)
 target_link_libraries(grading_unit_tests PRIVATE texel_grading_tools texel_grading GTest::gtest_main)
 target_compile_definitions(grading_unit_tests PRIVATE TEXEL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -40,20 +41,29 @@ gtest_discover_tests(grading_judge_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
 
 # Whole gradings through the command line: texel_selftest_judge on the fixture submissions, the
 # batch mode and its determinism, texel grade on the working tree, texel release.
-# End-to-end grading of whole submissions (issue 4) is still being finished: off by default
-# until its tests pass from a clean clone (-DTEXEL_GRADING_END_TO_END=ON to run them).
-option(TEXEL_GRADING_END_TO_END "Build and run the end-to-end submission grading tests" OFF)
-if(TEXEL_GRADING_END_TO_END)
 add_executable(grading_end_to_end_tests end_to_end_test.cpp)
 target_link_libraries(grading_end_to_end_tests PRIVATE texel_warnings nlohmann_json::nlohmann_json GTest::gtest_main)
 target_compile_definitions(grading_end_to_end_tests PRIVATE
   TEXEL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   TEXEL_SELFTEST_JUDGE="$<TARGET_FILE:texel_selftest_judge>"
+  TEXEL_JUDGE="$<TARGET_FILE:texel_judge>"
   TEXEL_BINARY="$<TARGET_FILE:texel>"
   TEXEL_SELFTEST_RUBRIC="${CMAKE_CURRENT_SOURCE_DIR}/fixtures/selftest_rubric.json"
   TEXEL_MAKE_SUBMISSIONS="${CMAKE_CURRENT_SOURCE_DIR}/make-submissions.sh"
   TEXEL_CMAKE_COMMAND="${CMAKE_COMMAND}")
-add_dependencies(grading_end_to_end_tests texel_selftest_judge texel)
+add_dependencies(grading_end_to_end_tests texel_selftest_judge texel_judge texel)
 gtest_discover_tests(grading_end_to_end_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
                      PROPERTIES LABELS "grading_harness;end_to_end" DISCOVERY_TIMEOUT 60)
-endif()
+
+# The slow checks (a full build each, about 10 minutes on 2 cores; not in grading_harness, which
+# CI runs): the student tree builds with its README's commands, its tests run and its stubs
+# score 0; Gradescope's setup.sh builds the autograder under a temporary root and run_autograder
+# grades the reference (full points) and the stubs (0).
+#   ctest --test-dir build/<preset> -L release_build_slow   (not matched by -L grading)
+add_test(NAME grading.release_builds_and_stubs_score_zero
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check-release.sh $<TARGET_FILE:texel> ${CMAKE_CURRENT_BINARY_DIR}/release-check)
+add_test(NAME grading.gradescope_full_setup
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/simulate-gradescope-check.sh $<TARGET_FILE:texel> ${CMAKE_CURRENT_BINARY_DIR}/gradescope-check
+                 ${CMAKE_CURRENT_SOURCE_DIR}/make-submissions.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(grading.release_builds_and_stubs_score_zero grading.gradescope_full_setup
+                     PROPERTIES LABELS "release_build_slow" TIMEOUT 3600 RUN_SERIAL TRUE)

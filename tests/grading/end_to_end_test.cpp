@@ -12,6 +12,8 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <set>
+#include <vector>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
@@ -247,22 +249,38 @@ TEST(GradeSubmission, AnEmptySubmissionEarnsNothingAndSaysWhy) {
   EXPECT_NE(graded.output.find("No student files"), std::string::npos) << graded.output;
 }
 
-TEST(GradeBatch, TwoRunsGiveIdenticalScores) {
+// Ten batch runs of the same submissions give the same summary, byte for byte. The first run
+// builds every submission from scratch; the others reuse the runners kept in a build cache
+// (which the first cached run fills), so the test is cheap and also shows that a cached runner
+// scores exactly like a fresh build.
+// None of these submissions hangs, so the limits are generous: a busy CI machine must not turn
+// a slow runner into a lost test and make two runs differ.
+TEST(GradeBatch, TenRunsGiveIdenticalScores) {
   const fs::path batch = submissions() / "batch";
-  for (const char* name : {"reference", "stub", "planted_v_flipped", "hostile_crash"}) {
+  fs::create_directories(batch);
+  const std::vector<std::string> names{"reference", "stub", "planted_v_flipped", "hostile_crash"};
+  for (const std::string& name : names) {
     fs::copy(submissions() / "submissions" / name, batch / name, fs::copy_options::recursive);
   }
+  const fs::path cache = submissions() / "build_cache";
   std::vector<std::string> summaries;
-  for (int k = 0; k < 2; ++k) {
+  for (int k = 0; k < 10; ++k) {
     const fs::path out = submissions() / ("batch_out" + std::to_string(k));
+    const std::string cache_option = k == 0 ? std::string() : " --build-cache " + cache.string();
     const ProcessRun judged = run(std::string(TEXEL_SELFTEST_JUDGE) + " grade --batch " + batch.string() + " --out " +
-                           out.string() + " --rubric " TEXEL_SELFTEST_RUBRIC " --jobs 2 --timeout 4 --cpu 3");
+                                  out.string() + " --rubric " TEXEL_SELFTEST_RUBRIC " --jobs 2 --timeout 60 --cpu 30" +
+                                  cache_option);
     EXPECT_EQ(judged.status, 0) << judged.output;
-    EXPECT_NE(judged.output.find("[4/4]"), std::string::npos) << judged.output;
+    EXPECT_NE(judged.output.find("[4/4]"), std::string::npos) << judged.output;  // the progress display
     summaries.push_back(read_text(out / "summary.csv"));
     EXPECT_TRUE(fs::exists(out / "planted_v_flipped" / "report.md"));
+    if (k >= 2) {
+      // Every submission after the first cached run is graded with the runners of the cache.
+      const std::string output = read_text(out / "reference" / "results.json");
+      EXPECT_NE(output.find("identical earlier build"), std::string::npos) << k;
+    }
   }
-  EXPECT_EQ(summaries[0], summaries[1]);
+  for (int k = 1; k < 10; ++k) EXPECT_EQ(summaries[k], summaries[0]) << "run " << k;
   std::istringstream lines(summaries[0]);
   std::string header, line;
   std::getline(lines, header);
@@ -275,6 +293,7 @@ TEST(GradeBatch, TwoRunsGiveIdenticalScores) {
     std::getline(fields, score, ',');
     totals[name] = score;
   }
+  EXPECT_EQ(totals.size(), names.size());
   EXPECT_EQ(totals["reference"], "12");
   EXPECT_EQ(totals["stub"], "0");
   EXPECT_EQ(totals["planted_v_flipped"], "10");
@@ -348,11 +367,110 @@ TEST(Release, TheStudentTreeHasNoReferenceSourcesNorHiddenTests) {
             read_text(TEXEL_SOURCE_DIR "/labs/01_uv_mapping/student/uv_mapping.cpp"));
 }
 
+// The lines of a file that say something: trimmed, at least 30 characters, not a comment, not
+// a declaration's first line.
+std::set<std::string> telling_lines(const fs::path& path) {
+  std::set<std::string> lines;
+  std::istringstream text(read_text(path));
+  for (std::string line; std::getline(text, line);) {
+    const auto first = line.find_first_not_of(" \t");
+    if (first == std::string::npos) continue;
+    line = line.substr(first, line.find_last_not_of(" \t\r") - first + 1);
+    // Declarations and braces are shared with the contracts and the framework by design; bodies are not.
+    const bool declaration = line.back() == '{' || line.back() == ',' || line.front() == '}';
+    if (line.size() >= 30 && !declaration && line.rfind("//", 0) != 0 && line.rfind("#include", 0) != 0) {
+      lines.insert(line);
+    }
+  }
+  return lines;
+}
+
+std::vector<fs::path> files_under(const fs::path& root, const std::string& contains) {
+  std::vector<fs::path> files;
+  for (const fs::directory_entry& entry : fs::recursive_directory_iterator(root)) {
+    const std::string relative = fs::relative(entry.path(), root).generic_string();
+    if (entry.is_regular_file() && relative.find(contains) != std::string::npos) files.push_back(entry.path());
+  }
+  return files;
+}
+
+TEST(Release, ShipsNoSolutionInAnyForm) {
+  // The planted mistakes (tests/*/mistakes/) are the reference but for one line each, and the
+  // hidden tests and reference sources are the instructors' own: no file of the student tree
+  // may be one of them, be where they were, or share their code. "Their code": the lines of
+  // such a file that are not in the lab's contract (stubs, *_functions.inl, headers students
+  // get); a released file with 4 or more of them (all, if fewer) is a leak.
+  const fs::path out = submissions() / "release_scan";
+  const ProcessRun released = run(std::string(TEXEL_BINARY) + " release " + out.string());
+  ASSERT_EQ(released.status, 0) << released.output;
+  const fs::path source = TEXEL_SOURCE_DIR;
+
+  std::vector<fs::path> secrets = files_under(source / "reference", "");
+  for (const fs::path& file : files_under(source / "tests", "/mistakes/")) secrets.push_back(file);
+  for (const fs::path& file : files_under(source / "tests" / "hidden", "")) secrets.push_back(file);
+  ASSERT_GT(secrets.size(), 10u);  // the tree has all three kinds
+
+  // Lines students are given anyway: the contracts and the stubs (labs/); for the reference
+  // sources also the framework's, since the fused all-reference sampler repeats the framework's
+  // composition around the reference bodies. (A reference body copied into the framework is
+  // still caught: the planted mistakes of every lab hold those bodies, and for them only labs/
+  // counts as given.)
+  auto lines_of = [&](const std::string& folder) {
+    std::set<std::string> lines;
+    for (const fs::path& file : files_under(source / folder, "")) {
+      const std::set<std::string> more = telling_lines(file);
+      lines.insert(more.begin(), more.end());
+    }
+    return lines;
+  };
+  const std::set<std::string> given = lines_of("labs");
+  std::set<std::string> given_with_framework = given;
+  for (const std::string& line : lines_of("framework")) given_with_framework.insert(line);
+  std::map<fs::path, std::set<std::string>> secret_lines;
+  for (const fs::path& secret : secrets) {
+    const bool is_reference = fs::relative(secret, source).generic_string().rfind("reference/", 0) == 0;
+    for (const std::string& line : telling_lines(secret)) {
+      if (!(is_reference ? given_with_framework : given).count(line)) secret_lines[secret].insert(line);
+    }
+  }
+
+  std::size_t scanned = 0;
+  for (const fs::directory_entry& entry : fs::recursive_directory_iterator(out)) {
+    const std::string relative = fs::relative(entry.path(), out).generic_string();
+    EXPECT_EQ(relative.find("mistakes"), std::string::npos) << relative;
+    EXPECT_NE(relative.rfind("reference/", 0), 0u) << relative;
+    EXPECT_NE(relative.rfind("tests/hidden", 0), 0u) << relative;
+    if (!entry.is_regular_file() || entry.path().extension() == ".a") continue;
+    ++scanned;
+    const std::set<std::string> lines = telling_lines(entry.path());
+    const std::string text = read_text(entry.path());
+    for (const auto& [secret, code] : secret_lines) {
+      EXPECT_FALSE(!text.empty() && text == read_text(secret)) << relative << " is " << secret;
+      std::size_t shared = 0;
+      std::string example;
+      for (const std::string& line : code) {
+        if (lines.count(line)) {
+          ++shared;
+          example = line;
+        }
+      }
+      // Four lines, or all of them when the secret has fewer (lab 02's bodies are one-liners).
+      EXPECT_LT(shared, std::min<std::size_t>(4, code.size())) << relative << " shares " << shared << " lines with "
+                                                                << secret << ", e.g. " << example;
+    }
+  }
+  EXPECT_GT(scanned, 100u);
+  // The release's own CMake does not try to build what it does not have.
+  EXPECT_TRUE(fs::exists(out / "tests" / "01_uv_mapping" / "CMakeLists.txt"));
+  EXPECT_FALSE(fs::exists(out / "tests" / "01_uv_mapping" / "mistakes"));
+}
+
 TEST(Release, TheAutograderFollowsGradescopesLayout) {
   const fs::path zip = submissions() / "autograder.zip";
   const ProcessRun released = run(std::string(TEXEL_BINARY) + " release --gradescope " + zip.string());
   ASSERT_EQ(released.status, 0) << released.output;
-  const fs::path unpacked = submissions() / "autograder" / "source";
+  const fs::path root = submissions() / "autograder";
+  const fs::path unpacked = root / "source";
   fs::create_directories(unpacked);
   const ProcessRun listed = run("cd " + unpacked.string() + " && " TEXEL_CMAKE_COMMAND " -E tar xf " + zip.string());
   ASSERT_EQ(listed.status, 0) << listed.output;
@@ -360,8 +478,57 @@ TEST(Release, TheAutograderFollowsGradescopesLayout) {
   EXPECT_TRUE(fs::exists(unpacked / "run_autograder"));
   EXPECT_TRUE(fs::exists(unpacked / "texel" / "reference"));
   EXPECT_TRUE(fs::exists(unpacked / "texel" / "CMakeLists.txt"));
+  EXPECT_TRUE(fs::exists(unpacked / "texel" / "scripts" / "install-deps.sh"));
   EXPECT_FALSE(fs::exists(unpacked / "texel" / "build"));
+  EXPECT_FALSE(fs::exists(unpacked / "texel" / ".git"));
   EXPECT_TRUE((fs::status(unpacked / "run_autograder").permissions() & fs::perms::owner_exec) != fs::perms::none);
+  EXPECT_TRUE((fs::status(unpacked / "setup.sh").permissions() & fs::perms::owner_exec) != fs::perms::none);
+  EXPECT_EQ(run("bash -n " + (unpacked / "setup.sh").string()).status, 0);
+  EXPECT_EQ(run("bash -n " + (unpacked / "run_autograder").string()).status, 0);
+
+  // Gradescope's run: /autograder/run_autograder (a copy of source/run_autograder), the
+  // submission in /autograder/submission, the results expected in /autograder/results. What
+  // setup.sh builds (source/texel/build/grade/grading/texel_judge, a full build: the slow
+  // test grading.gradescope_full_setup runs it) is stood in for by this build's self-test
+  // judge and rubric (12 points; the slow test grades with the labs' own rubrics).
+  const fs::path judge = unpacked / "texel" / "build" / "grade" / "grading" / "texel_judge";
+  fs::create_directories(judge.parent_path());
+  std::ofstream(judge) << "#!/bin/sh\nexec " TEXEL_SELFTEST_JUDGE " \"$@\" --rubric " TEXEL_SELFTEST_RUBRIC "\n";
+  fs::permissions(judge, fs::perms(0755));
+  fs::copy_file(unpacked / "run_autograder", root / "run_autograder");
+  fs::copy(submissions() / "submissions" / "planted_v_flipped", root / "submission", fs::copy_options::recursive);
+  const std::string environment = "TEXEL_AUTOGRADER_ROOT=" + root.string() + " ";
+  const ProcessRun graded = run(environment + (root / "run_autograder").string());
+  EXPECT_EQ(graded.status, 0) << graded.output;
+  std::ifstream in(root / "results" / "results.json");
+  ASSERT_TRUE(in) << graded.output;
+  const nlohmann::json results = nlohmann::json::parse(in);
+  ASSERT_EQ(results.at("tests").size(), 6u) << results.at("output");
+  double max_score = 0.0;
+  double lost_in_l01_1 = 0.0;
+  for (const auto& test : results.at("tests")) {
+    max_score += test.at("max_score").get<double>();
+    const double lost = test.at("max_score").get<double>() - test.at("score").get<double>();
+    if (test.at("name").get<std::string>().find("L01.1") != std::string::npos) {
+      lost_in_l01_1 += lost;
+    } else {
+      EXPECT_EQ(lost, 0.0) << test.at("name");  // the planted mistake costs its step only
+    }
+    EXPECT_TRUE(test.contains("visibility"));
+  }
+  EXPECT_EQ(lost_in_l01_1, 2.0);  // all of step L01.1
+  EXPECT_EQ(max_score, 12.0);
+  EXPECT_EQ(results.at("score").get<double>(), 10.0);
+  EXPECT_TRUE(fs::exists(root / "results" / "report.md"));
+
+  // A judge that cannot run still leaves Gradescope a result (0 points, saying why).
+  fs::remove_all(root / "results");
+  std::ofstream(judge, std::ios::trunc) << "#!/bin/sh\nexit 2\n";
+  const ProcessRun failed = run(environment + (root / "run_autograder").string());
+  EXPECT_EQ(failed.status, 0) << failed.output;
+  const nlohmann::json fallback = nlohmann::json::parse(read_text(root / "results" / "results.json"));
+  EXPECT_EQ(fallback.at("score").get<double>(), 0.0);
+  EXPECT_NE(fallback.at("output").get<std::string>().find("autograder failed"), std::string::npos);
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 
 #include <unistd.h>
 
+#include <csignal>
 #include <filesystem>
 #include <fstream>
 
@@ -134,6 +135,90 @@ TEST_F(Bubblewrap, ContainsAForkBomb) {
   if (sandbox_.switches_user()) {
     EXPECT_EQ(count_processes_of(sandbox_.uid()), 0);
   }
+}
+
+// Without bubblewrap (missing, or refused by the machine) the "limits" level must still enforce
+// every limit it claims: the CPU time, the address space, the wall clock, the output kept, the
+// process count (as root, where it runs as a user of its own), and no network when the machine
+// lets it make a network namespace.
+class LimitsLevel : public ::testing::Test {
+ protected:
+  Sandbox sandbox_ = Sandbox::create("limits", 48);
+};
+
+TEST_F(LimitsLevel, SaysWhatItIs) {
+  const std::string text = sandbox_.description(quick_limits());
+  EXPECT_EQ(sandbox_.level(), SandboxLevel::Limits);
+  EXPECT_NE(text.find("resource limits only"), std::string::npos) << text;
+  EXPECT_NE(text.find("file system NOT read-only"), std::string::npos) << text;
+}
+
+TEST_F(LimitsLevel, StopsAtTheCpuLimit) {
+  SandboxLimits limits = quick_limits();
+  limits.cpu_seconds = 1.0;
+  limits.wall_seconds = 20.0;
+  const SandboxResult result = sandbox_.run(shell("while :; do :; done"), limits);
+  EXPECT_FALSE(result.timed_out);
+  EXPECT_FALSE(result.exited);
+  EXPECT_TRUE(result.signal == SIGXCPU || result.signal == SIGKILL) << result.signal;
+}
+
+TEST_F(LimitsLevel, RefusesMoreMemoryThanItsAddressSpace) {
+  // 300 MB of text in a shell variable, under a 64 MiB address space: the shell cannot get it.
+  SandboxLimits limits = quick_limits();
+  limits.memory_bytes = 64ull << 20;
+  const SandboxResult result =
+      sandbox_.run(shell("x=$(head -c 300000000 /dev/zero | tr '\\0' a); echo length ${#x}"), limits);
+  EXPECT_EQ(result.log.find("length 300000000"), std::string::npos) << result.log;
+}
+
+TEST_F(LimitsLevel, StopsAtTheWallClockAndKeepsOnlyTheFirstPartOfAFlood) {
+  SandboxLimits limits = quick_limits();
+  limits.wall_seconds = 0.5;
+  limits.log_bytes = 1000;
+  const SandboxResult result = sandbox_.run(shell("yes flood"), limits);
+  EXPECT_TRUE(result.timed_out);
+  EXPECT_EQ(result.log.size(), 1000u);
+  EXPECT_GT(result.log_bytes_total, 1000u);
+}
+
+TEST_F(LimitsLevel, ContainsAForkBombAsRoot) {
+  if (!sandbox_.switches_user()) {
+    GTEST_SKIP() << "not root: the process count is not limited (RLIMIT_NPROC would count all of this user's "
+                    "processes); only the wall clock and the process group bound a fork bomb";
+  }
+  SandboxLimits limits = quick_limits();
+  limits.wall_seconds = 2.0;
+  const SandboxResult result = sandbox_.run(shell("b() { b | b; }; b"), limits);
+  EXPECT_FALSE(result.succeeded());
+  EXPECT_EQ(count_processes_of(sandbox_.uid()), 0);  // nothing of it is left
+}
+
+TEST_F(LimitsLevel, HasNoNetworkWhereANamespaceIsAllowed) {
+  if (sandbox_.description(quick_limits()).find("NETWORK NOT ISOLATED") != std::string::npos) {
+    GTEST_SKIP() << "this machine refuses network namespaces (the report says so)";
+  }
+  const SandboxResult result = sandbox_.run(shell("cat /proc/net/dev | tail -n +3 | cut -d: -f1 | tr -d ' '"),
+                                            quick_limits());
+  EXPECT_TRUE(result.succeeded()) << result.log;
+  EXPECT_EQ(result.log, "lo\n");
+}
+
+TEST_F(LimitsLevel, AsRootTheProgramCannotWriteTheGradersFiles) {
+  if (!sandbox_.switches_user()) GTEST_SKIP() << "not root: the program runs as the grader's own user";
+  char pattern[] = "/tmp/texel-sandbox-owned-XXXXXX";
+  ASSERT_NE(::mkdtemp(pattern), nullptr);
+  const std::string file = std::string(pattern) + "/rubric.json";
+  { std::ofstream(file) << "original\n"; }
+  std::filesystem::permissions(pattern, std::filesystem::perms(0755));
+  const SandboxResult result = sandbox_.run(shell("echo forged > " + file + "; echo forged > " + std::string(pattern) + "/new"),
+                                            quick_limits());
+  std::ifstream in(file);
+  std::string text;
+  std::getline(in, text);
+  EXPECT_EQ(text, "original");
+  EXPECT_FALSE(std::filesystem::exists(std::string(pattern) + "/new"));
+  std::filesystem::remove_all(pattern);
 }
 
 }  // namespace

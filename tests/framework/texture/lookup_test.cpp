@@ -161,6 +161,63 @@ dvec4 bilinear_in_double(const TextureLevel& level, vec2 uv, const WrapModes& wr
          (1 - a) * b * dvec4(texel_or_border(level, i, j + 1, wrap)) + a * b * dvec4(texel_or_border(level, i + 1, j + 1, wrap));
 }
 
+// The lookups compute whole texels at once (SSE on x86-64, plain floats elsewhere); either way
+// the result must be the contract's formula in float, term by term in its order:
+// ((1-a)(1-b) T00 + a(1-b) T10) + (1-a)b T01) + ab T11. With uv = k / 64 on 8 x 4 levels,
+// x = u * 8 - 1/2 and y = v * 4 - 1/2 are exact multiples of 1/8 and 1/16, so are a, b and every
+// weight; only the products with the texels and the three sums round, and the order of the
+// sums decides the last bit. Each operation is its own statement, so that no compiler may
+// fuse a multiply and an add here either.
+float formula_in_order(float a, float b, float t00, float t10, float t01, float t11) {
+  const float w00 = (1.0f - a) * (1.0f - b), w10 = a * (1.0f - b), w01 = (1.0f - a) * b, w11 = a * b;
+  float sum = w00 * t00;
+  const float p10 = w10 * t10;
+  sum = sum + p10;
+  const float p01 = w01 * t01;
+  sum = sum + p01;
+  const float p11 = w11 * t11;
+  sum = sum + p11;
+  return sum;
+}
+
+TEST(LookupBilinear, IsTheFormulaInFloatInItsOrderBitForBit) {
+  std::mt19937 random(4242u);
+  std::uniform_real_distribution<float> channel(0.0f, 1.0f);
+  const TextureLevel level = level_from(8, 4, [&](int, int) {
+    return vec4(channel(random), channel(random), channel(random), channel(random));
+  });
+  int compared = 0, inexact = 0;
+  for (Wrap mode : kAllWraps) {
+    const WrapModes wrap = both(mode, vec4(0.125f, 0.25f, 0.5f, 1.0f));
+    for (int ku = -70; ku <= 134; ++ku) {
+      for (int kv = -66; kv <= 130; kv += 3) {
+        const vec2 uv(float(ku) / 64.0f, float(kv) / 64.0f);
+        const double x = double(uv.x) * 8.0 - 0.5, y = double(uv.y) * 4.0 - 0.5;
+        // Beyond the clamped modes' last half texel (x < -1 or x > 8 for clamp to edge) the
+        // lookup first clamps x, which moves the weight between two taps that read the same
+        // texel: the same value within rounding, but not the formula's own rounding.
+        const double reach = mode == Wrap::ClampToEdge ? 1.0 : 2.0;
+        const bool clamped = mode == Wrap::ClampToEdge || mode == Wrap::ClampToBorder;
+        if (clamped && (x < -reach || x > 8.0 - 1.0 + reach || y < -reach || y > 4.0 - 1.0 + reach)) continue;
+        const int i = int(std::floor(x)), j = int(std::floor(y));
+        const float a = float(x - std::floor(x)), b = float(y - std::floor(y));
+        const vec4 t00 = texel_or_border(level, i, j, wrap), t10 = texel_or_border(level, i + 1, j, wrap);
+        const vec4 t01 = texel_or_border(level, i, j + 1, wrap), t11 = texel_or_border(level, i + 1, j + 1, wrap);
+        const vec4 got = lookup_bilinear(level, uv, wrap);
+        for (int c = 0; c < 4; ++c) {
+          const float expected = formula_in_order(a, b, t00[c], t10[c], t01[c], t11[c]);
+          ASSERT_EQ(got[c], expected) << to_string(mode) << " uv (" << uv.x << ", " << uv.y << ") channel " << c;
+          // A sum in another order would differ somewhere: count where the order matters.
+          const float reordered = formula_in_order(1.0f - a, 1.0f - b, t11[c], t01[c], t10[c], t00[c]);
+          if (reordered != expected) ++inexact;
+        }
+        ++compared;
+      }
+    }
+  }
+  EXPECT_GT(inexact, compared / 20);  // the check above can tell an order from another
+}
+
 TEST(LookupCrossCheck, AgreesWithTheFormulasInDoubleForRandomUvSizesAndModes) {
   std::mt19937 random(20240601u);
   std::uniform_real_distribution<float> coordinate(-3.0f, 3.0f);
