@@ -60,13 +60,20 @@ Rubric load_rubric(const std::string& path) {
 }
 
 std::vector<std::string> unlisted_tests(const std::string& lab, const std::vector<Rubric>& rubrics) {
+  const auto is_hidden = [](const std::string& id) { return id.find(".hidden.") != std::string::npos; };
   std::set<std::string> listed;
+  bool hidden_given = false;
   for (const Rubric& rubric : rubrics) {
-    for (const RubricEntry& entry : rubric.entries) listed.insert(entry.test->id);
+    for (const RubricEntry& entry : rubric.entries) {
+      listed.insert(entry.test->id);
+      hidden_given = hidden_given || is_hidden(entry.test->id);
+    }
   }
   std::vector<std::string> missing;
   for (const GradedTest& test : registered_tests()) {
-    if (test.lab == lab && !listed.count(test.id)) missing.push_back(test.id);
+    if (test.lab != lab || listed.count(test.id)) continue;
+    if (is_hidden(test.id) && !hidden_given) continue;
+    missing.push_back(test.id);
   }
   return missing;
 }

@@ -37,7 +37,9 @@ struct Rubric {
 Rubric load_rubric(const std::string& path);
 
 // The registered tests of `lab` that no rubric in `rubrics` lists (a test without points is
-// almost always a mistake in the rubric).
+// almost always a mistake in the rubric). Hidden tests (ids with ".hidden.") count only when
+// some rubric given lists a hidden test: grading with the visible rubrics alone, as students
+// do, is not a rubric mistake.
 std::vector<std::string> unlisted_tests(const std::string& lab, const std::vector<Rubric>& rubrics);
 
 }  // namespace texel::grading

@@ -14,7 +14,13 @@ ProgressLine::~ProgressLine() { finish(); }
 void ProgressLine::step(const std::string& what) {
   if (!enabled_) return;
   ++done_;
-  const std::string text = "[" + std::to_string(done_) + "/" + std::to_string(total_) + "] " + what;
+  // Appended piece by piece: GCC 12 warns (-Wrestrict, a false positive) on the + chain.
+  std::string text = "[";
+  text += std::to_string(done_);
+  text += '/';
+  text += std::to_string(total_);
+  text += "] ";
+  text += what;
   if (tty_) {
     // Pad over the rest of a longer previous line.
     const std::string padding(last_length_ > text.size() ? last_length_ - text.size() : 0, ' ');

@@ -67,3 +67,17 @@ add_test(NAME grading.gradescope_full_setup
                  ${CMAKE_CURRENT_SOURCE_DIR}/make-submissions.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(grading.release_builds_and_stubs_score_zero grading.gradescope_full_setup
                      PROPERTIES LABELS "release_build_slow" TIMEOUT 3600 RUN_SERIAL TRUE)
+
+# A student grading with the visible rubric is not warned about the hidden tests; an instructor
+# who forgets visible tests in a rubric still is (grading/rubric.hpp, unlisted_tests).
+add_test(NAME grading.visible_rubric_does_not_warn_about_hidden_tests
+         COMMAND lab_grader --rubric ${PROJECT_SOURCE_DIR}/tests/01_uv_mapping/rubric.json --step L01.1 --as reference)
+set_tests_properties(grading.visible_rubric_does_not_warn_about_hidden_tests
+                     PROPERTIES FAIL_REGULAR_EXPRESSION "in no rubric given" LABELS "grading")
+if(EXISTS ${PROJECT_SOURCE_DIR}/tests/hidden/01_uv_mapping/rubric.json)
+  add_test(NAME grading.hidden_rubric_alone_warns_about_visible_tests
+           COMMAND lab_grader --rubric ${PROJECT_SOURCE_DIR}/tests/hidden/01_uv_mapping/rubric.json --as reference)
+  set_tests_properties(grading.hidden_rubric_alone_warns_about_visible_tests
+                       PROPERTIES PASS_REGULAR_EXPRESSION "warning: test uv_mapping[.]sphere_uv[.]axes is in no rubric given"
+                                  LABELS "grading")
+endif()
