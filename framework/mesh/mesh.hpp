@@ -17,8 +17,9 @@ struct Mesh {
   // empty until something asks for them (compute_tangents in tangents.hpp).
   std::vector<vec4> tangents;
   std::vector<std::uint32_t> indices;  // three per triangle
-  // Made by make_uv_sphere: the uvs are the lecture's sphere parametrization of the positions
-  // around the origin, so a renderer can recompute them with lab 01's sphere_uv.
+  // Made by make_uv_sphere and its uvs untransformed: they are the lecture's sphere
+  // parametrization of the positions around the origin, so a renderer can recompute them with
+  // lab 01's sphere_uv.
   bool lecture_sphere = false;
 
   std::size_t triangle_count() const { return indices.size() / 3; }

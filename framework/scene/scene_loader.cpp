@@ -368,6 +368,9 @@ class SceneReader {
   static void apply(const UvTransform& uv, Mesh& mesh) {
     if (uv.identity()) return;
     for (vec2& coordinate : mesh.uvs) coordinate = coordinate * uv.scale + uv.offset;
+    // Transformed uvs are no longer the sphere parametrization lab 01's sphere_uv computes, so
+    // the renderer keeps them as they are.
+    mesh.lecture_sphere = false;
   }
 
   std::shared_ptr<Mesh> read_primitive(const Json& value, const Location& where) {

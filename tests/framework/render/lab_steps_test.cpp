@@ -10,6 +10,7 @@
 #include "framework/render/lab_sphere_uvs.hpp"
 #include "framework/render/renderer.hpp"
 #include "framework/scene/scene.hpp"
+#include "framework/scene/scene_loader.hpp"
 #include "labs/01_uv_mapping/uv_mapping.hpp"
 #include "labs/02_perspective/perspective.hpp"
 #include "labs/03_mipmap/mipmap.hpp"
@@ -129,6 +130,17 @@ TEST(LabSphereUvs, AWrongBodyShowsInTheUvs) {
   EXPECT_EQ(flipped_count, int(std::count_if(sphere.uvs.begin(), sphere.uvs.end(),
                                                [](vec2 uv) { return std::abs(uv.y - 0.5f) > 0.01f; })));
   EXPECT_GT(negative_count, 0);
+}
+
+TEST(LabSphereUvs, ASphereWithAUvTransformKeepsItsOwnUvs) {
+  // uv_scale and uv_offset change the uvs away from the parametrization, so such a sphere is
+  // not recomputed by sphere_uv (which would silently drop the transform).
+  const auto sphere_scene = [](const std::string& mesh) {
+    return parse_scene(R"({"width": 8, "height": 8, "objects": [{"name": "s", "mesh": )" + mesh + "}]}", "inline.json",
+                       ".");
+  };
+  EXPECT_TRUE(sphere_scene(R"({"primitive": "sphere"})").objects.at(0).mesh->lecture_sphere);
+  EXPECT_FALSE(sphere_scene(R"({"primitive": "sphere", "uv_scale": [2, 1]})").objects.at(0).mesh->lecture_sphere);
 }
 
 bool is_placeholder_color(vec4 c) {
