@@ -64,8 +64,9 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/grading/CMakeLists.txt)
 endif()
 
 # ---- tests that cannot run under AddressSanitizer: label "no_asan" ----------------------------
-# The asan test preset excludes this label (CMakePresets.json). Every test listed here starts a
-# program of this build (a judge or a runner, ASan-instrumented like everything else in that
+# The asan test preset excludes this label (CMakePresets.json). Every test listed here but the
+# last (the release check, which has a reason of its own) starts a program of this build (a
+# judge or a runner, ASan-instrumented like everything else in that
 # build) inside the grading sandbox, which sets an address-space limit (RLIMIT_AS, 2 GiB by
 # default, grading/sandbox.hpp). ASan maps about 20 TB of shadow memory at start-up, so such a
 # child dies before main() under any such limit: the test would only measure the sanitizer.
@@ -88,11 +89,55 @@ endfunction()
 # grading_end_to_end_tests: GradeSubmission.*, GradeBatch.*, GradeReport.* and
 # GradeWorkingTree.* grade through the judge, which runs each submission's runner in the
 # sandbox under the --memory address-space limit (1 GiB, grading/grade_cli.hpp); under ASan
-# the runner cannot even start, and AHugeAllocationCostsThatTestOnly tests that very limit.
-# The other suites of the program (Release.*) run no sandboxed child and stay in.
+# the runner cannot even start ("ReserveShadowMemoryRange failed ... Perhaps you're using
+# ulimit -v", so every graded test scores 0), and AHugeAllocationCostsThatTestOnly tests that
+# very limit. Release.TheAutograderFollowsGradescopesLayout ends the same way: its
+# run_autograder grades a submission with this build's self-test judge. The other Release.*
+# tests run no sandboxed child and stay in.
 if(TARGET grading_end_to_end_tests)
   texel_label_no_asan(${CMAKE_CURRENT_SOURCE_DIR}/grading grading_end_to_end_tests "grading_harness;end_to_end"
-                      "^GradeSubmission[.]" "^GradeBatch[.]" "^GradeReport[.]" "^GradeWorkingTree[.]")
+                      "^GradeSubmission[.]" "^GradeBatch[.]" "^GradeReport[.]" "^GradeWorkingTree[.]"
+                      "^Release[.]TheAutograderFollowsGradescopesLayout$")
+endif()
+
+# grading.release_builds_and_stubs_score_zero (label release_build_slow; tests/grading/CMakeLists.txt
+# gives it no_asan, since properties of a test that is not discovered can only be set where it
+# is added): `texel release` ships lib/libtexel_reference.a, an archive of this build's
+# reference objects, and the released tree links it in a release build without the sanitizers.
+# Objects of an ASan build call the ASan runtime, so that link fails (undefined __asan_init,
+# __asan_register_globals, ...): the test can only pass where the instructors' build is not
+# instrumented. The other release_build_slow test, grading.gradescope_full_setup, builds the
+# autograder from sources and stays in.
+
+# ---- programs that load Mesa's OpenGL: no leak check ---------------------------------------------
+# Under ASan, the processes of these tests that draw with Mesa's llvmpipe (through EGL, or
+# under Xvfb) end with LeakSanitizer reporting 112 bytes in two 56-byte blocks that point only
+# at each other (a cycle, so both are "indirect"), allocated with calloc by the driver's code,
+# through which ASan's frame-pointer unwinder cannot walk: the stack ends in garbage (a "frame"
+# in a read-only page of libubsan), so no suppression can name the driver. (glcheck tests that
+# make a context and only clear it report nothing.) The tests below keep ASan and UBSan (which
+# still abort on the first error) and turn only the leak check off, with LSAN_OPTIONS, which
+# LeakSanitizer reads after ASAN_OPTIONS; in a build without the sanitizers the variable does
+# nothing. Leaks of the framework itself are still checked by every other test, which runs the
+# same code without OpenGL.
+#   texel_test_without_leak_check(<dir> <test program>)   (for a program's discovered tests;
+# tests/bench/CMakeLists.txt sets the same for bench_e2e, a test that is not discovered)
+function(texel_test_without_leak_check directory program)
+  set(script ${CMAKE_CURRENT_BINARY_DIR}/${program}_no_leak_check.cmake)
+  file(WRITE ${script}
+       "if(${program}_TESTS)\n"
+       "  set_tests_properties(\${${program}_TESTS} PROPERTIES ENVIRONMENT \"LSAN_OPTIONS=detect_leaks=0\")\n"
+       "endif()\n")
+  set_property(DIRECTORY ${directory} APPEND PROPERTY TEST_INCLUDE_FILES ${script})
+endfunction()
+# glcheck_tests: every test that draws a textured triangle (the others create and clear a
+# context only, and leak nothing, but one rule for the program is simpler to keep right).
+if(TARGET glcheck_tests)
+  texel_test_without_leak_check(${CMAKE_CURRENT_SOURCE_DIR}/glcheck glcheck_tests)
+endif()
+# viewer_e2e_tests: texel-view draws its panes with OpenGL under Xvfb.
+if(TARGET viewer_e2e_tests)
+  texel_test_without_leak_check(${CMAKE_CURRENT_SOURCE_DIR}/viewer viewer_e2e_tests)
 endif()
 
 # ---- fuzzing (preset "fuzz": clang, libFuzzer; scripts/fuzz.sh) --------------------------------

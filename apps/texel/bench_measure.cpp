@@ -22,13 +22,6 @@ double process_cpu_ms() {
   return double(now.tv_sec) * 1e3 + double(now.tv_nsec) * 1e-6;
 }
 
-// `frame` carries the color buffer from one timed frame to the next, as a GL application keeps
-// its framebuffer, so that no frame pays for allocating and zero-filling it.
-Image render_once(const Scene& scene, const RenderOptions& options, int supersample, Frame& frame) {
-  frame = render_scene(scene, options, std::move(frame));
-  return supersample > 1 ? box_downsample(frame.image, supersample, options.pipeline.threads) : frame.image;
-}
-
 }  // namespace
 
 double median(std::vector<double> values) {
@@ -46,17 +39,27 @@ TimedImage render_timed(const Scene& scene, const BenchVariant& variant, int wid
                         const PipelineOptions& pipeline, int repeat) {
   const RenderOptions options = variant_render_options(variant, width, height, pipeline);
   TimedImage result;
+  // `frame` carries the color buffer from one frame to the next, as a GL application keeps its
+  // framebuffer, so that no frame pays for allocating it. The box filter is part of what a
+  // supersampled variant costs, and is timed; copying the image out is not (a 1280x720 float
+  // image is 15 MB, and its fresh pages cost more than a frame).
   Frame frame;
-  result.image = render_once(scene, options, variant.supersample, frame);  // warm-up
+  Image filtered;
+  const auto render_once = [&] {
+    frame = render_scene(scene, options, std::move(frame));
+    if (variant.supersample > 1) filtered = box_downsample(frame.image, variant.supersample, options.pipeline.threads);
+  };
+  render_once();  // warm-up
   for (int i = 0; i < repeat; ++i) {
     const double cpu_start = process_cpu_ms();
     const auto wall_start = std::chrono::steady_clock::now();
-    result.image = render_once(scene, options, variant.supersample, frame);
+    render_once();
     const auto wall_end = std::chrono::steady_clock::now();
     const double cpu_end = process_cpu_ms();
     result.timing.wall_ms.push_back(std::chrono::duration<double, std::milli>(wall_end - wall_start).count());
     result.timing.cpu_ms.push_back(cpu_end - cpu_start);
   }
+  result.image = variant.supersample > 1 ? std::move(filtered) : std::move(frame.image);
   return result;
 }
 
@@ -104,9 +107,8 @@ GroundTruth render_ground_truth(const Scene& scene, int width, int height, int t
   pipeline.threads = threads;  // reference bodies, analytic derivatives (unused without mipmaps)
   const Scene base_only = apply_variant(scene, exact_base);
   const auto start = std::chrono::steady_clock::now();
-  Frame frame;
-  truth.image =
-      render_once(base_only, variant_render_options(exact_base, width, height, pipeline), truth.factor, frame);
+  const Frame frame = render_scene(base_only, variant_render_options(exact_base, width, height, pipeline));
+  truth.image = box_downsample(frame.image, truth.factor, threads);
   truth.milliseconds = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   truth.description = "16x16 supersampling (" + std::to_string(truth.render_width) + "x" +
                       std::to_string(truth.render_height) +

@@ -210,6 +210,7 @@ PassStats run_pass(RenderTarget& target, const PassDesc& desc, const PipelineOpt
     context.clear = desc.clear;
     context.clear_color = desc.clear_color;
     context.clear_depth = desc.clear_depth;
+    context.store_depth = desc.store_depth;
 
     scratch.tile_counters.assign(thread_slots, TileCounters{});
     const int tile_count = grid.tile_count();

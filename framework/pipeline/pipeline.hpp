@@ -49,6 +49,10 @@ struct PassDesc {
   bool clear = true;
   vec4 clear_color{0.0f, 0.0f, 0.0f, 1.0f};
   float clear_depth = 1.0f;
+  // false: nothing reads this pass's depth afterwards, so it is not stored: the target's depth
+  // is left as it was (the pass still tests depth in its tile buffers), as with Vulkan's
+  // storeOp DONT_CARE or GL's glInvalidateFramebuffer.
+  bool store_depth = true;
 };
 
 struct PipelineOptions {

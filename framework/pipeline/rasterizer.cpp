@@ -9,6 +9,7 @@
 #include <bit>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <limits>
 #if defined(__SSE2__)
 #include <immintrin.h>
@@ -135,6 +136,19 @@ DepthPlane depth_plane(const SetupTriangle& triangle) {
 
 float window_depth(const SetupTriangle& triangle, const dvec3& b) { return window_depth(depth_plane(triangle), b); }
 
+// Where a tile is drawn: its own buffers, row by row `stride` pixels apart, whose first pixel
+// is window pixel (x0, y0). A null pointer: the target has no such buffer.
+struct TileTarget {
+  vec4* color = nullptr;
+  float* depth = nullptr;
+  int stride = 0;
+  int x0 = 0;
+  int y0 = 0;
+  std::size_t index(int x, int y) const {
+    return std::size_t(y - y0) * std::size_t(stride) + std::size_t(x - x0);
+  }
+};
+
 // Less-than depth test with optional write. A target without depth passes everything.
 bool depth_pass(float* depth_buffer, std::size_t index, float z, const DrawState& draw) {
   if (depth_buffer == nullptr) return true;
@@ -200,8 +214,9 @@ vec3 span_world(SpanCursor& cursor, const SetupTriangle& triangle, const RowEdge
 }
 
 // Builds the fragment, runs the shader, and blends (or paints the placeholder checker).
-[[gnu::always_inline]] inline void shade_fragment(const RasterContext& context, const SetupTriangle& triangle,
-                                                  const DrawState& draw, int x, int y, std::size_t index, float depth,
+[[gnu::always_inline]] inline void shade_fragment(const RasterContext& context, const TileTarget& target,
+                                                  const SetupTriangle& triangle, const DrawState& draw, int x, int y,
+                                                  std::size_t index, float depth,
                                                   const vec3& world, vec2 uv, vec2 duv_dx, vec2 duv_dy,
                                                   bool lab_placeholder_hit, TileCounters& counters) {
   Fragment fragment;
@@ -221,7 +236,7 @@ vec3 span_world(SpanCursor& cursor, const SetupTriangle& triangle, const RowEdge
   if (context.labs.any_student) reset_placeholder();
   const vec4 color = draw.shader->shade(fragment, counters.shading);
   ++counters.fragments_shaded;
-  vec4& destination = context.target->color[index];
+  vec4& destination = target.color[index];
   if (context.labs.any_student && (lab_placeholder_hit || placeholder_hit())) {
     destination = placeholder_color(x, y);
     return;
@@ -231,10 +246,9 @@ vec3 span_world(SpanCursor& cursor, const SetupTriangle& triangle, const RowEdge
 
 // One fragment per covered pixel, analytic derivatives.
 template <InterpolationMode kMode>
-void rasterize_pixels(const RasterContext& context, const SetupTriangle& triangle, const DrawState& draw,
-                      const TileRect& tile, TileCounters& counters) {
-  float* depth_buffer = context.target->has_depth() ? context.target->depth.data() : nullptr;
-  const std::size_t width = std::size_t(context.target->width);
+void rasterize_pixels(const RasterContext& context, const TileTarget& target, const SetupTriangle& triangle,
+                      const DrawState& draw, const TileRect& tile, TileCounters& counters) {
+  float* depth_buffer = target.depth;
   const FragmentLabs& labs = context.labs;
   const int span = std::max(1, context.interpolation.span);
   const PerspectivePlanes planes = perspective_planes(triangle);
@@ -252,7 +266,7 @@ void rasterize_pixels(const RasterContext& context, const SetupTriangle& triangl
     SpanCursor cursor;
     for (int x = x_first; x <= x_last;
          ++x, e0 += triangle.edge_step_x[0], e1 += triangle.edge_step_x[1], e2 += triangle.edge_step_x[2]) {
-      const std::size_t index = std::size_t(y) * width + std::size_t(x);
+      const std::size_t index = target.index(x, y);
       const dvec3 b = dvec3(double(e0), double(e1), double(e2)) * triangle.inv_area;
       const float depth = window_depth(triangle, b);
       if (!depth_pass(depth_buffer, index, depth, draw)) {
@@ -275,7 +289,8 @@ void rasterize_pixels(const RasterContext& context, const SetupTriangle& triangl
       const bool lab_hit = labs.any_student && (span_placeholder || placeholder_hit());
       vec2 duv_dx, duv_dy;
       analytic_derivatives(planes, b, duv_dx, duv_dy);
-      shade_fragment(context, triangle, draw, x, y, index, depth, world, uv, duv_dx, duv_dy, lab_hit, counters);
+      shade_fragment(context, target, triangle, draw, x, y, index, depth, world, uv, duv_dx, duv_dy, lab_hit,
+                     counters);
     }
   }
 }
@@ -358,9 +373,10 @@ int depth_test_and_compact(const DrawState& draw, float* depth_run, int x_first,
   return n;
 }
 
-// Blends the run's colors into a row of the target (write_color, fragment by fragment).
-// `contiguous`: fragment i is at x[0] + i (no pixel of the run failed the depth test).
-void write_run(vec4* color_row, const RunScratch& scratch, int n, bool contiguous, BlendMode mode) {
+// Blends the run's colors into a row of the tile (write_color, fragment by fragment); the row
+// starts at column x_origin. `contiguous`: fragment i is at x[0] + i (no pixel of the run failed
+// the depth test).
+void write_run(vec4* color_row, int x_origin, const RunScratch& scratch, int n, bool contiguous, BlendMode mode) {
 #if defined(__SSE2__)
   if (mode == BlendMode::Opaque) {
     // Store, and note whether any channel is not finite (c * 0 is 0 only for a finite c); such
@@ -373,25 +389,23 @@ void write_run(vec4* color_row, const RunScratch& scratch, int n, bool contiguou
       _mm_storeu_ps(&destination.x, c);
     };
     if (contiguous) {
-      vec4* destination = color_row + scratch.x[0];
+      vec4* destination = color_row + (scratch.x[0] - x_origin);
       for (int i = 0; i < n; ++i) store(destination[i], scratch.colors[i]);
     } else {
-      for (int i = 0; i < n; ++i) store(color_row[scratch.x[i]], scratch.colors[i]);
+      for (int i = 0; i < n; ++i) store(color_row[scratch.x[i] - x_origin], scratch.colors[i]);
     }
     if (_mm_movemask_ps(not_finite) == 0) return;
   }
 #else
   (void)contiguous;
 #endif
-  for (int i = 0; i < n; ++i) write_color(color_row[scratch.x[i]], scratch.colors[i], mode);
+  for (int i = 0; i < n; ++i) write_color(color_row[scratch.x[i] - x_origin], scratch.colors[i], mode);
 }
 
 // Depth only (no shader, or a target without color): the run kernels and the depth test.
-void rasterize_depth_only(const RasterContext& context, const SetupTriangle& triangle, const DrawState& draw,
+void rasterize_depth_only(const TileTarget& target, const SetupTriangle& triangle, const DrawState& draw,
                           const TileRect& tile, TileCounters& counters) {
-  float* depth_buffer = context.target->has_depth() ? context.target->depth.data() : nullptr;
-  if (depth_buffer == nullptr) return;
-  const std::size_t width = std::size_t(context.target->width);
+  if (target.depth == nullptr) return;
   const DepthPlane depth = depth_plane(triangle);
   RunScratch& scratch = thread_scratch();
   const int y_first = std::max(tile.min_y, triangle.min_y);
@@ -402,23 +416,20 @@ void rasterize_depth_only(const RasterContext& context, const SetupTriangle& tri
     const int x_last = std::min(coverage.last, tile.max_x);
     if (x_first > x_last) continue;
     const RowEdges row = row_edges(triangle, y);
-    float* depth_row = depth_buffer + std::size_t(y) * width;
+    float* depth_row = target.depth + target.index(target.x0, y);
     for (int run_first = x_first; run_first <= x_last; run_first += kRunLength) {
       const int count = std::min(kRunLength, x_last - run_first + 1);
       run_barycentrics_and_depth(run_edges(triangle, row, run_first), triangle.inv_area, depth, count,
                                  scratch.arrays);
-      const int n = depth_test_and_compact(draw, depth_row + run_first, run_first, count, scratch);
+      const int n = depth_test_and_compact(draw, depth_row + (run_first - target.x0), run_first, count, scratch);
       counters.fragments_depth_rejected += std::uint64_t(count - n);
     }
   }
 }
 
 template <InterpolationMode kMode>
-void rasterize_pixels_batched(const RasterContext& context, const SetupTriangle& triangle, const DrawState& draw,
-                              const TileRect& tile, TileCounters& counters) {
-  float* depth_buffer = context.target->has_depth() ? context.target->depth.data() : nullptr;
-  vec4* color_buffer = context.target->color.data();
-  const std::size_t width = std::size_t(context.target->width);
+void rasterize_pixels_batched(const RasterContext& context, const TileTarget& target, const SetupTriangle& triangle,
+                              const DrawState& draw, const TileRect& tile, TileCounters& counters) {
   const FragmentLabs& labs = context.labs;
   const int span = std::max(1, context.interpolation.span);
   const PerspectivePlanes planes = perspective_planes(triangle);
@@ -440,15 +451,16 @@ void rasterize_pixels_batched(const RasterContext& context, const SetupTriangle&
     const int x_last = std::min(coverage.last, tile.max_x);
     if (x_first > x_last) continue;
     const RowEdges row = row_edges(triangle, y);
-    float* depth_row = depth_buffer != nullptr ? depth_buffer + std::size_t(y) * width : nullptr;
-    vec4* color_row = color_buffer + std::size_t(y) * width;
+    float* depth_row = target.depth != nullptr ? target.depth + target.index(target.x0, y) : nullptr;
+    vec4* color_row = target.color + target.index(target.x0, y);
     SpanCursor cursor;
     for (int run_first = x_first; run_first <= x_last; run_first += kRunLength) {
       const int count = std::min(kRunLength, x_last - run_first + 1);
       run_barycentrics_and_depth(run_edges(triangle, row, run_first), triangle.inv_area, depth, count,
                                  scratch.arrays);
       const int n =
-          depth_test_and_compact(draw, depth_row ? depth_row + run_first : nullptr, run_first, count, scratch);
+          depth_test_and_compact(draw, depth_row ? depth_row + (run_first - target.x0) : nullptr, run_first, count,
+                                 scratch);
       counters.fragments_depth_rejected += std::uint64_t(count - n);
       if (n == 0) continue;
 
@@ -496,7 +508,7 @@ void rasterize_pixels_batched(const RasterContext& context, const SetupTriangle&
 
       draw.shader->shade_batch(fragments, n, scratch.colors, counters.shading);
       counters.fragments_shaded += std::uint64_t(n);
-      write_run(color_row, scratch, n, n == count, draw.blend);
+      write_run(color_row, target.x0, scratch, n, n == count, draw.blend);
     }
   }
 }
@@ -505,10 +517,9 @@ void rasterize_pixels_batched(const RasterContext& context, const SetupTriangle&
 // centers (helpers outside the triangle too) and takes coarse differences, as GPUs do:
 // d/dx from the top pair, d/dy from the left pair, shared by the quad.
 template <InterpolationMode kMode>
-void rasterize_quads(const RasterContext& context, const SetupTriangle& triangle, const DrawState& draw,
-                     const TileRect& tile, TileCounters& counters) {
-  float* depth_buffer = context.target->has_depth() ? context.target->depth.data() : nullptr;
-  const std::size_t width = std::size_t(context.target->width);
+void rasterize_quads(const RasterContext& context, const TileTarget& target, const SetupTriangle& triangle,
+                     const DrawState& draw, const TileRect& tile, TileCounters& counters) {
+  float* depth_buffer = target.depth;
   const FragmentLabs& labs = context.labs;
   const int span = std::max(1, context.interpolation.span);
   const int y_first = std::max(tile.min_y, triangle.min_y) & ~1;  // tiles start at even pixels
@@ -542,7 +553,7 @@ void rasterize_quads(const RasterContext& context, const SetupTriangle& triangle
         passed[p] = false;
         if (!covered[p]) continue;
         depth[p] = window_depth(triangle, b[p]);
-        passed[p] = depth_pass(depth_buffer, std::size_t(y + r) * width + std::size_t(x), depth[p], draw);
+        passed[p] = depth_pass(depth_buffer, target.index(x, y + r), depth[p], draw);
         if (!passed[p]) ++counters.fragments_depth_rejected;
         any_passed = any_passed || passed[p];
       }
@@ -577,15 +588,15 @@ void rasterize_quads(const RasterContext& context, const SetupTriangle& triangle
         if (!passed[p]) continue;
         const int x = qx + (p & 1);
         const int row_y = y + (p >> 1);
-        shade_fragment(context, triangle, draw, x, row_y, std::size_t(row_y) * width + std::size_t(x), depth[p],
-                       world[p], uv[p], duv_dx, duv_dy, lab_hit, counters);
+        shade_fragment(context, target, triangle, draw, x, row_y, target.index(x, row_y), depth[p], world[p], uv[p],
+                       duv_dx, duv_dy, lab_hit, counters);
       }
     }
   }
 }
 
-using RasterizeFunction = void (*)(const RasterContext&, const SetupTriangle&, const DrawState&, const TileRect&,
-                                   TileCounters&);
+using RasterizeFunction = void (*)(const RasterContext&, const TileTarget&, const SetupTriangle&, const DrawState&,
+                                   const TileRect&, TileCounters&);
 
 RasterizeFunction choose_rasterizer(const RasterContext& context) {
   const bool quads = context.derivatives == DerivativeMode::QuadDifferences;
@@ -608,32 +619,142 @@ RasterizeFunction choose_rasterizer(const RasterContext& context) {
   }
 }
 
-void clear_tile(const RasterContext& context, const TileRect& tile) {
+// ---- the tile's buffers -------------------------------------------------------------------
+//
+// A tile is drawn into this thread's own color and depth buffers (80 KiB for a 64-pixel tile,
+// so they stay in cache), and stored to the target once, when its bin is done. Clearing and
+// drawing in place instead costs, per pixel, a read of the line for ownership plus the clear's
+// stores, and the frame is near the memory bandwidth (20 bytes a pixel over the whole frame).
+// The store bypasses the cache (streaming stores): nothing reads the target again in this pass.
+struct TileBuffers {
+  std::vector<vec4> color;
+  std::vector<float> depth;
+};
+
+TileBuffers& thread_tile_buffers() {
+  thread_local TileBuffers buffers;
+  return buffers;
+}
+
+void fill_rows(vec4* row, std::size_t length, vec4 value) {
+#if defined(__SSE2__)
+  // Four pixels an iteration: std::fill of vec4 spends more on the loop than on the stores.
+  const __m128 color = _mm_loadu_ps(&value.x);
+  std::size_t i = 0;
+  for (; i + 4 <= length; i += 4) {
+    _mm_storeu_ps(&row[i].x, color);
+    _mm_storeu_ps(&row[i + 1].x, color);
+    _mm_storeu_ps(&row[i + 2].x, color);
+    _mm_storeu_ps(&row[i + 3].x, color);
+  }
+  for (; i < length; ++i) _mm_storeu_ps(&row[i].x, color);
+#else
+  std::fill(row, row + length, value);
+#endif
+}
+
+// Copies `length` pixels to the target, around the cache where the destination allows it.
+void stream_color(vec4* destination, const vec4* source, std::size_t length) {
+#if defined(__SSE2__)
+  if ((reinterpret_cast<std::uintptr_t>(destination) & 15u) == 0) {
+    for (std::size_t i = 0; i < length; ++i) _mm_stream_ps(&destination[i].x, _mm_loadu_ps(&source[i].x));
+    return;
+  }
+#endif
+  std::copy(source, source + length, destination);
+}
+
+void stream_depth(float* destination, const float* source, std::size_t length) {
+#if defined(__SSE2__)
+  for (std::size_t i = 0; i < length; ++i) _mm_stream_si32(reinterpret_cast<int*>(destination + i), std::bit_cast<int>(source[i]));
+#else
+  std::copy(source, source + length, destination);
+#endif
+}
+
+void stream_fill_color(vec4* destination, std::size_t length, vec4 value) {
+#if defined(__SSE2__)
+  if ((reinterpret_cast<std::uintptr_t>(destination) & 15u) == 0) {
+    const __m128 color = _mm_loadu_ps(&value.x);
+    for (std::size_t i = 0; i < length; ++i) _mm_stream_ps(&destination[i].x, color);
+    return;
+  }
+#endif
+  std::fill(destination, destination + length, value);
+}
+
+void stream_fill_depth(float* destination, std::size_t length, float value) {
+#if defined(__SSE2__)
+  const int bits = std::bit_cast<int>(value);
+  for (std::size_t i = 0; i < length; ++i) _mm_stream_si32(reinterpret_cast<int*>(destination + i), bits);
+#else
+  std::fill(destination, destination + length, value);
+#endif
+}
+
+// A tile with nothing binned to it: only the clear reaches the target.
+void clear_empty_tile(const RasterContext& context, const TileRect& tile) {
   RenderTarget& target = *context.target;
   const std::size_t width = std::size_t(target.width);
   const std::size_t row_length = std::size_t(tile.max_x - tile.min_x + 1);
   for (int y = tile.min_y; y <= tile.max_y; ++y) {
     const std::size_t begin = std::size_t(y) * width + std::size_t(tile.min_x);
-    if (target.has_color()) {
-      vec4* row = target.color.data() + begin;
-#if defined(__SSE2__)
-      // Four pixels an iteration: std::fill of vec4 spends more on the loop than on the stores.
-      const __m128 color = _mm_loadu_ps(&context.clear_color.x);
-      std::size_t i = 0;
-      for (; i + 4 <= row_length; i += 4) {
-        _mm_storeu_ps(&row[i].x, color);
-        _mm_storeu_ps(&row[i + 1].x, color);
-        _mm_storeu_ps(&row[i + 2].x, color);
-        _mm_storeu_ps(&row[i + 3].x, color);
-      }
-      for (; i < row_length; ++i) _mm_storeu_ps(&row[i].x, color);
-#else
-      std::fill(row, row + row_length, context.clear_color);
-#endif
+    if (target.has_color()) stream_fill_color(target.color.data() + begin, row_length, context.clear_color);
+    if (target.has_depth() && context.store_depth) {
+      stream_fill_depth(target.depth.data() + begin, row_length, context.clear_depth);
     }
-    if (target.has_depth()) {
-      float* row = target.depth.data() + begin;
-      std::fill(row, row + row_length, context.clear_depth);
+  }
+}
+
+// The tile's buffers at the start of its bin: cleared, or loaded from the target.
+TileTarget begin_tile(const RasterContext& context, const TileRect& tile, TileBuffers& buffers) {
+  const RenderTarget& target = *context.target;
+  TileTarget local;
+  local.x0 = tile.min_x;
+  local.y0 = tile.min_y;
+  local.stride = tile.max_x - tile.min_x + 1;
+  const std::size_t row_length = std::size_t(local.stride);
+  const std::size_t pixels = row_length * std::size_t(tile.max_y - tile.min_y + 1);
+  const std::size_t width = std::size_t(target.width);
+  if (target.has_color()) {
+    if (buffers.color.size() < pixels) buffers.color.resize(pixels);
+    local.color = buffers.color.data();
+  }
+  if (target.has_depth()) {
+    if (buffers.depth.size() < pixels) buffers.depth.resize(pixels);
+    local.depth = buffers.depth.data();
+  }
+  for (int y = tile.min_y; y <= tile.max_y; ++y) {
+    const std::size_t begin = std::size_t(y) * width + std::size_t(tile.min_x);
+    const std::size_t local_begin = local.index(tile.min_x, y);
+    if (local.color != nullptr) {
+      if (context.clear) {
+        fill_rows(local.color + local_begin, row_length, context.clear_color);
+      } else {
+        std::copy_n(target.color.data() + begin, row_length, local.color + local_begin);
+      }
+    }
+    if (local.depth != nullptr) {
+      if (context.clear) {
+        std::fill_n(local.depth + local_begin, row_length, context.clear_depth);
+      } else {
+        std::copy_n(target.depth.data() + begin, row_length, local.depth + local_begin);
+      }
+    }
+  }
+  return local;
+}
+
+void store_tile(const RasterContext& context, const TileRect& tile, const TileTarget& local) {
+  RenderTarget& target = *context.target;
+  const std::size_t width = std::size_t(target.width);
+  const std::size_t row_length = std::size_t(local.stride);
+  for (int y = tile.min_y; y <= tile.max_y; ++y) {
+    const std::size_t begin = std::size_t(y) * width + std::size_t(tile.min_x);
+    const std::size_t local_begin = local.index(tile.min_x, y);
+    if (local.color != nullptr) stream_color(target.color.data() + begin, local.color + local_begin, row_length);
+    if (local.depth != nullptr && context.store_depth) {
+      stream_depth(target.depth.data() + begin, local.depth + local_begin, row_length);
     }
   }
 }
@@ -642,18 +763,27 @@ void clear_tile(const RasterContext& context, const TileRect& tile) {
 
 void rasterize_tile(const RasterContext& context, const TileRect& tile, const std::vector<std::uint32_t>& bin,
                     TileCounters& counters) {
-  if (context.clear) clear_tile(context, tile);
-  const RasterizeFunction shade_rasterizer = choose_rasterizer(context);
-  const bool has_color = context.target->has_color();
-  for (const std::uint32_t index : bin) {
-    const SetupTriangle& triangle = *(*context.triangles)[index];
-    const DrawState& draw = (*context.draws)[triangle.draw];
-    if (draw.shader != nullptr && has_color) {
-      shade_rasterizer(context, triangle, draw, tile, counters);
-    } else {
-      rasterize_depth_only(context, triangle, draw, tile, counters);
+  if (bin.empty()) {
+    if (context.clear) clear_empty_tile(context, tile);
+  } else {
+    TileBuffers& buffers = thread_tile_buffers();
+    const TileTarget local = begin_tile(context, tile, buffers);
+    const RasterizeFunction shade_rasterizer = choose_rasterizer(context);
+    for (const std::uint32_t index : bin) {
+      const SetupTriangle& triangle = *(*context.triangles)[index];
+      const DrawState& draw = (*context.draws)[triangle.draw];
+      if (draw.shader != nullptr && local.color != nullptr) {
+        shade_rasterizer(context, local, triangle, draw, tile, counters);
+      } else {
+        rasterize_depth_only(local, triangle, draw, tile, counters);
+      }
     }
+    store_tile(context, tile, local);
   }
+#if defined(__SSE2__)
+  // Streaming stores are weakly ordered: make them visible before another thread reads the target.
+  _mm_sfence();
+#endif
 }
 
 }  // namespace texel::pipeline_detail

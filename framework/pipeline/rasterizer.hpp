@@ -43,6 +43,7 @@ struct RasterContext {
   bool clear = false;
   vec4 clear_color{0.0f};
   float clear_depth = 1.0f;
+  bool store_depth = true;
 };
 
 struct TileCounters {
@@ -51,7 +52,8 @@ struct TileCounters {
   ShadingCounters shading;
 };
 
-// Clears the tile (if the pass clears) and draws its bin, in order.
+// Clears the tile (if the pass clears) or loads it from the target, draws its bin in order, and
+// stores the tile to the target.
 void rasterize_tile(const RasterContext& context, const TileRect& tile, const std::vector<std::uint32_t>& bin,
                     TileCounters& counters);
 

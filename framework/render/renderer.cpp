@@ -175,6 +175,7 @@ Frame render_scene(const Scene& scene, const RenderOptions& options, Frame&& pre
   main_pass.view = view;
   main_pass.projection = projection;
   main_pass.clear_color = options.output == FrameOutput::Color ? scene.background : vec4(0.0f);
+  main_pass.store_depth = false;  // the frame is its color: nothing reads this depth
   std::vector<std::unique_ptr<FragmentShader>> shaders;
   // Lecture spheres take their uvs from lab 01's sphere_uv, the reference's too: then a student
   // body that computes what the reference does gives the reference's image bit for bit.
@@ -215,10 +216,10 @@ Frame render_scene(const Scene& scene, const RenderOptions& options, Frame&& pre
     set_periodic_axes(scene, material, draw);
     main_pass.draws.push_back(draw);
   }
-  // The pass clears every tile itself (in parallel, while the tile is in cache), so the target
-  // needs no fill first: depth comes from this thread's buffer of the last frame (kept, so a
-  // stream of frames allocates no depth buffer), and the color buffer becomes the frame's image
-  // without a copy (what color_image() would return).
+  // The pass clears every tile itself (in its tile buffers), so the target needs no fill
+  // first: depth comes from this thread's buffer of the last frame (kept, so a stream of frames
+  // allocates no depth buffer; the pass does not store to it), and the color buffer becomes the
+  // frame's image without a copy (what color_image() would return).
   thread_local std::vector<float> depth_buffer;
   RenderTarget target;
   target.width = std::max(width, 0);

@@ -10,3 +10,6 @@ target_compile_definitions(bench_e2e_tests PRIVATE
 add_dependencies(bench_e2e_tests texel)
 add_test(NAME bench_e2e COMMAND bench_e2e_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(bench_e2e PROPERTIES LABELS "bench" TIMEOUT 600)
+# BenchVsGl runs `texel bench --gl` (Mesa's llvmpipe), whose leak LeakSanitizer reports but
+# cannot name: no leak check for this test under ASan (tests/CMakeLists.txt says why).
+set_tests_properties(bench_e2e PROPERTIES ENVIRONMENT "LSAN_OPTIONS=detect_leaks=0")

@@ -55,10 +55,11 @@ add_dependencies(grading_end_to_end_tests texel_selftest_judge texel_judge texel
 gtest_discover_tests(grading_end_to_end_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
                      PROPERTIES LABELS "grading_harness;end_to_end" DISCOVERY_TIMEOUT 60)
 
-# The slow checks (a full build each, about 10 minutes on 2 cores; not in grading_harness, which
-# CI runs): the student tree builds with its README's commands, its tests run and its stubs
-# score 0; Gradescope's setup.sh builds the autograder under a temporary root and run_autograder
-# grades the reference (full points) and the stubs (0).
+# The slow checks (a full build each; not in grading_harness): the student tree builds and passes
+# every test with its README's test command (./scripts/test.sh, viewer and its Xvfb tests
+# included), its viewer's reference pane is the reference and its stubs score 0
+# (check-release.sh says how); Gradescope's setup.sh builds the autograder under a temporary
+# root and run_autograder grades the reference (full points) and the stubs (0).
 #   ctest --test-dir build/<preset> -L release_build_slow   (not matched by -L grading)
 add_test(NAME grading.release_builds_and_stubs_score_zero
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check-release.sh $<TARGET_FILE:texel> ${CMAKE_CURRENT_BINARY_DIR}/release-check)
@@ -67,6 +68,9 @@ add_test(NAME grading.gradescope_full_setup
                  ${CMAKE_CURRENT_SOURCE_DIR}/make-submissions.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(grading.release_builds_and_stubs_score_zero grading.gradescope_full_setup
                      PROPERTIES LABELS "release_build_slow" TIMEOUT 3600 RUN_SERIAL TRUE)
+# Not under ASan: the released tree links this build's instrumented reference objects in a
+# build without the sanitizers (tests/CMakeLists.txt, "no_asan").
+set_tests_properties(grading.release_builds_and_stubs_score_zero PROPERTIES LABELS "release_build_slow;no_asan")
 
 # A student grading with the visible rubric is not warned about the hidden tests; an instructor
 # who forgets visible tests in a rubric still is (grading/rubric.hpp, unlisted_tests).

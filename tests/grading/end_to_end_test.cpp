@@ -45,9 +45,21 @@ std::string read_text(const fs::path& path) {
   return text.str();
 }
 
+// A folder that is removed when the test program exits. ctest runs each test in a process of
+// its own, so every run makes one (about 7 MB): kept, they filled /tmp. TEXEL_KEEP_E2E=1 keeps
+// them, to look at a failure's submissions and results.
+struct TemporaryFolder {
+  fs::path path;
+  ~TemporaryFolder() {
+    if (std::getenv("TEXEL_KEEP_E2E") != nullptr) return;
+    std::error_code ignored;
+    fs::remove_all(path, ignored);
+  }
+};
+
 // One temporary folder per test program, with every fixture submission in it.
 const fs::path& submissions() {
-  static const fs::path folder = [] {
+  static const TemporaryFolder folder = [] {
     char pattern[] = "/tmp/texel-e2e-XXXXXX";
     if (::mkdtemp(pattern) == nullptr) std::abort();
     const ProcessRun made = run(std::string(TEXEL_MAKE_SUBMISSIONS) + " " TEXEL_SOURCE_DIR " " + pattern + "/submissions");
@@ -55,9 +67,9 @@ const fs::path& submissions() {
       std::fprintf(stderr, "%s\n", made.output.c_str());
       std::abort();
     }
-    return fs::path(pattern);
+    return TemporaryFolder{fs::path(pattern)};
   }();
-  return folder;
+  return folder.path;
 }
 
 struct Graded {

@@ -37,6 +37,16 @@ if(TEXEL_XVFB AND TARGET texel-view AND TARGET texel)
   add_dependencies(viewer_e2e_tests texel-view texel)
   gtest_discover_tests(viewer_e2e_tests
     WORKING_DIRECTORY ${TEXEL_VIEWER_TEST_ROOT}
-    PROPERTIES LABELS "viewer;e2e" TIMEOUT 300
+    PROPERTIES TIMEOUT 300
     DISCOVERY_TIMEOUT 60)
+  # Two labels, viewer and e2e (ctest -L e2e). Not through PROPERTIES above: gtest_discover_tests
+  # re-splits its values, so LABELS "viewer;e2e" TIMEOUT 300 left the tests with the label viewer
+  # alone and no timeout. A script ctest includes after the discovered tests sets the labels
+  # instead (as tests/CMakeLists.txt does for the framework tests).
+  set(labels_script ${CMAKE_CURRENT_BINARY_DIR}/viewer_e2e_tests_labels.cmake)
+  file(WRITE ${labels_script}
+       "if(viewer_e2e_tests_TESTS)\n"
+       "  set_tests_properties(\${viewer_e2e_tests_TESTS} PROPERTIES LABELS \"viewer;e2e\")\n"
+       "endif()\n")
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${labels_script})
 endif()

@@ -282,6 +282,31 @@ TEST(ViewerE2E, StudentLabChoiceMatchesTexelRenderWithTheSameLab) {
   expect_equal(compare_pane(v.screen, v.panes.at("reference"), reference), "reference pane");
 }
 
+// The reference pane shows the reference even when the student pane runs the student's code,
+// whichever library the reference comes from (its sources here, the prebuilt
+// lib/libtexel_reference.a in the student release, where tests/grading/check-release.sh runs this
+// test by name). The test can only tell the two apart while the student's code renders something
+// else: unfinished stubs paint the magenta placeholder checker, so in a fresh release it always
+// can; a student whose labs all match the reference bit for bit gets a skip, never a false pass.
+TEST(ViewerE2E, ReferencePaneShowsTheReferenceNotTheStudentsCode) {
+  const fs::path folder = scratch();
+  const std::string scene = scene_path("scenes/sphere_checker.json");
+  const Bytes reference = run_texel_render(folder, "reference", scene);
+  const Bytes student = run_texel_render(folder, "student", scene + " --lab all=student");
+  ASSERT_EQ(reference.width, 320);
+  ASSERT_EQ(student.width, 320);
+  // The student image as a "screen" with one pane covering it at 1:1: how far it is from the reference.
+  const PaneInfo whole{0, 0, student.width, student.height, 0, 0};
+  if (compare_pane(student, whole, reference).differing == 0) {
+    GTEST_SKIP() << "texel render gives the same image with --lab all=student as with the reference: "
+                    "nothing tells the two panes apart";
+  }
+  const Viewer v = run_viewer(folder, "--scene " + scene + " --lab all=student");
+  ASSERT_EQ(v.panes.size(), 3u);
+  expect_equal(compare_pane(v.screen, v.panes.at("reference"), reference), "reference pane");
+  expect_equal(compare_pane(v.screen, v.panes.at("student"), student), "student pane");
+}
+
 TEST(ViewerE2E, SwapFlipsStudentAndReferenceInPlace) {
   const fs::path folder = scratch();
   const std::string scene = scene_path("scenes/sphere_checker.json");

@@ -13,11 +13,7 @@
 namespace texel {
 namespace {
 
-// An axis-aligned rectangle in NDC at depth z_ndc, counter-clockwise (front-facing).
-Mesh rectangle(float x0, float y0, float x1, float y1, float z_ndc) {
-  return test::triangle_mesh({{x0, y0, z_ndc}, {x1, y0, z_ndc}, {x1, y1, z_ndc}, {x0, y1, z_ndc}},
-                             {{0, 0}, {1, 0}, {1, 1}, {0, 1}}, {0, 1, 2, 0, 2, 3});
-}
+using test::ndc_rectangle;
 
 bool all_finite(const RenderTarget& target) {
   for (const vec4& c : target.color) {
@@ -31,8 +27,8 @@ bool all_finite(const RenderTarget& target) {
 
 TEST(PipelineDepth, NearerTriangleWinsInEitherOrder) {
   constexpr int n = 32;
-  const Mesh near_mesh = rectangle(-0.8f, -0.8f, 0.4f, 0.4f, -0.5f);  // window depth 0.25
-  const Mesh far_mesh = rectangle(-0.4f, -0.4f, 0.8f, 0.8f, 0.5f);    // window depth 0.75
+  const Mesh near_mesh = ndc_rectangle(-0.8f, -0.8f, 0.4f, 0.4f, -0.5f);  // window depth 0.25
+  const Mesh far_mesh = ndc_rectangle(-0.4f, -0.4f, 0.8f, 0.8f, 0.5f);    // window depth 0.75
   const test::ConstantShader red(vec4(1, 0, 0, 1)), blue(vec4(0, 0, 1, 1));
   for (bool near_first : {true, false}) {
     PassDesc pass;
@@ -63,7 +59,7 @@ TEST(PipelineDepth, NearerTriangleWinsInEitherOrder) {
 
 TEST(PipelineDepth, TheTestIsStrictlyLessThan) {
   constexpr int n = 16;
-  const Mesh mesh = rectangle(-1, -1, 1, 1, 0.25f);
+  const Mesh mesh = ndc_rectangle(-1, -1, 1, 1, 0.25f);
   const test::ConstantShader red(vec4(1, 0, 0, 1)), blue(vec4(0, 0, 1, 1));
   PassDesc pass = test::single_draw_pass(mesh, &red);
   pass.draws.push_back(pass.draws[0]);
@@ -102,7 +98,7 @@ TEST(PipelineDepth, SlopeScaledAndConstantBias) {
 
 TEST(PipelineDepth, DepthOnlyPassWritesDepthAndShadesNothing) {
   constexpr int n = 16;
-  const Mesh mesh = rectangle(-1, -1, 1, 1, 0.2f);
+  const Mesh mesh = ndc_rectangle(-1, -1, 1, 1, 0.2f);
   const test::RecordingShader shader(n, n);
   for (bool null_shader : {true, false}) {
     PassDesc pass = test::single_draw_pass(mesh, null_shader ? nullptr : &shader);
@@ -121,7 +117,7 @@ TEST(PipelineDepth, DepthOnlyPassWritesDepthAndShadesNothing) {
 
 TEST(PipelineBlending, OpaqueAlphaAndAdditive) {
   constexpr int n = 8;
-  const Mesh mesh = rectangle(-1, -1, 1, 1, 0.0f);
+  const Mesh mesh = ndc_rectangle(-1, -1, 1, 1, 0.0f);
   const vec4 source(1.0f, 0.5f, 0.0f, 0.25f);
   const vec4 destination(0.2f, 0.4f, 0.6f, 1.0f);
   const test::ConstantShader shader(source);
@@ -170,7 +166,7 @@ TEST(PipelineCulling, CounterClockwiseInNdcIsFront) {
 
 TEST(PipelineStats, CountsTrianglesAndFragments) {
   constexpr int n = 32;
-  Mesh mesh = rectangle(-1, -1, 0, 0, 0.0f);  // 2 triangles, 16 x 16 pixels
+  Mesh mesh = ndc_rectangle(-1, -1, 0, 0, 0.0f);  // 2 triangles, 16 x 16 pixels
   const std::uint32_t base = std::uint32_t(mesh.positions.size());
   // A degenerate triangle, one entirely off screen, and one behind the far plane.
   mesh.positions.insert(mesh.positions.end(), {{0.1f, 0.1f, 0},
@@ -200,7 +196,7 @@ TEST(PipelineStats, CountsTrianglesAndFragments) {
 
 TEST(PipelinePlaceholders, StudentStubPaintsTheChecker) {
   constexpr int n = 32;
-  const Mesh mesh = rectangle(-1, -1, 1, 1, 0.0f);
+  const Mesh mesh = ndc_rectangle(-1, -1, 1, 1, 0.0f);
   const test::ConstantShader white(vec4(1));
   RenderTarget target = RenderTarget::color_and_depth(n, n);
   PipelineOptions options;
@@ -229,7 +225,7 @@ class HalfPlaceholderShader : public FragmentShader {
 
 TEST(PipelinePlaceholders, CheckerOnlyWhereAPlaceholderRan) {
   constexpr int n = 32;
-  const Mesh mesh = rectangle(-1, -1, 1, 1, 0.0f);
+  const Mesh mesh = ndc_rectangle(-1, -1, 1, 1, 0.0f);
   const HalfPlaceholderShader shader;
   PipelineOptions options;
   options.labs.mipmap = LabImpl::Student;  // any student lab turns the checks on
@@ -385,7 +381,7 @@ TEST(PipelineRobustness, ShaderNanNeverReachesTheTarget) {
       return vec4(std::nanf(""), std::numeric_limits<float>::infinity(), 0.5f, 1.0f);
     }
   };
-  const Mesh mesh = rectangle(-1, -1, 1, 1, 0.0f);
+  const Mesh mesh = ndc_rectangle(-1, -1, 1, 1, 0.0f);
   const NanShader shader;
   RenderTarget target = RenderTarget::color_and_depth(8, 8);
   run_pass(target, test::single_draw_pass(mesh, &shader), PipelineOptions{});
@@ -394,7 +390,7 @@ TEST(PipelineRobustness, ShaderNanNeverReachesTheTarget) {
 }
 
 TEST(PipelineRobustness, EmptyTargetsAndMissingMeshesAreHarmless) {
-  const Mesh mesh = rectangle(-1, -1, 1, 1, 0.0f);
+  const Mesh mesh = ndc_rectangle(-1, -1, 1, 1, 0.0f);
   const test::ConstantShader white(vec4(1));
   RenderTarget empty;
   EXPECT_EQ(run_pass(empty, test::single_draw_pass(mesh, &white), PipelineOptions{}).fragments_shaded, 0u);
@@ -411,7 +407,7 @@ TEST(PipelineRobustness, EmptyTargetsAndMissingMeshesAreHarmless) {
 
 TEST(PipelineVertexStage, WorldAttributesFollowTheModelMatrix) {
   constexpr int n = 16;
-  Mesh mesh = rectangle(-0.5f, -0.5f, 0.5f, 0.5f, 0.0f);
+  Mesh mesh = ndc_rectangle(-0.5f, -0.5f, 0.5f, 0.5f, 0.0f);
   mesh.normals.assign(4, vec3(0.0f, 0.0f, 1.0f));
   mesh.tangents.assign(4, vec4(1.0f, 0.0f, 0.0f, -1.0f));
   // Non-uniform scale and a shear: the normal must use the inverse transpose.

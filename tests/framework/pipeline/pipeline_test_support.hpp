@@ -75,6 +75,13 @@ inline mat4 w_from_z_projection() {
   return m;
 }
 
+// An axis-aligned rectangle in NDC at depth z_ndc (window depth (z_ndc + 1) / 2), counter-
+// clockwise (front-facing), with uv 0..1 across it.
+inline Mesh ndc_rectangle(float x0, float y0, float x1, float y1, float z_ndc) {
+  return triangle_mesh({{x0, y0, z_ndc}, {x1, y0, z_ndc}, {x1, y1, z_ndc}, {x0, y1, z_ndc}},
+                       {{0, 0}, {1, 0}, {1, 1}, {0, 1}}, {0, 1, 2, 0, 2, 3});
+}
+
 inline PassDesc single_draw_pass(const Mesh& mesh, const FragmentShader* shader, CullMode cull = CullMode::None) {
   PassDesc pass;
   pass.name = "test";
