@@ -19,7 +19,6 @@
 #include <cmath>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <initializer_list>
 #include <stdexcept>
 #include <string_view>
@@ -352,20 +351,39 @@ void Sandbox::kill_leftovers() const {
   }
 }
 
+namespace {
+
+// The state letter of a process (the field after the command's closing parenthesis in
+// /proc/PID/stat), or 0 when the process is gone. A process can exit while its file is being
+// read: read() then fails with ESRCH, which a std::ifstream reports by throwing from
+// underflow(), so plain POSIX reads, whose failures simply mean "gone".
+char process_state(const std::filesystem::path& stat_path) {
+  const int fd = ::open(stat_path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) return 0;
+  char buffer[4096];  // the whole line is well under 1 KiB; the parenthesis comes in its first 20 bytes
+  const ssize_t got = ::read(fd, buffer, sizeof buffer);
+  ::close(fd);
+  if (got <= 0) return 0;
+  const std::string_view text(buffer, std::size_t(got));
+  const auto paren = text.rfind(')');
+  return paren != std::string_view::npos && paren + 2 < text.size() ? text[paren + 2] : '?';
+}
+
+}  // namespace
+
 int count_processes_of(uid_t uid) {
   int count = 0;
   std::error_code error;
-  for (const auto& entry : std::filesystem::directory_iterator("/proc", error)) {
-    const std::string name = entry.path().filename().string();
+  std::filesystem::directory_iterator entries("/proc", error);
+  for (; !error && entries != std::filesystem::directory_iterator(); entries.increment(error)) {
+    const std::filesystem::path& path = entries->path();
+    const std::string name = path.filename().string();
     if (name.empty() || !std::isdigit(static_cast<unsigned char>(name[0]))) continue;
     struct stat info {};
-    if (::stat(entry.path().c_str(), &info) != 0 || info.st_uid != uid) continue;
+    if (::stat(path.c_str(), &info) != 0 || info.st_uid != uid) continue;
     // A zombie is dead already (only its parent has not collected it yet).
-    std::ifstream stat_file(entry.path() / "stat");
-    std::string text((std::istreambuf_iterator<char>(stat_file)), std::istreambuf_iterator<char>());
-    const auto paren = text.rfind(')');
-    const char state = paren != std::string::npos && paren + 2 < text.size() ? text[paren + 2] : '?';
-    if (state != 'Z' && state != 'X') ++count;
+    const char state = process_state(path / "stat");
+    if (state != 0 && state != 'Z' && state != 'X') ++count;
   }
   return count;
 }
