@@ -10,6 +10,7 @@ endif()
 add_library(texel_gl STATIC
   egl_context.cpp
   gl_renderer.cpp
+  gl_cube_probe.cpp
   gl_shaders.cpp
   image_difference.cpp)
 target_link_libraries(texel_gl PUBLIC texel_framework PRIVATE OpenGL::OpenGL OpenGL::EGL)

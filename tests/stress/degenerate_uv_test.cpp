@@ -102,12 +102,5 @@ TEST(DegenerateUv, NormalMappedRenderHasNoNaN) {
   }
 }
 
-// Cube maps (DESIGN.md: cube edges and corners, continuity and tie-breaks) need cube sampling,
-// which arrives with lab 05: framework/texture has TextureCube storage but no face selection
-// or lookup yet, so there is nothing to test. This placeholder says so in every run.
-TEST(CubeMap, EdgesAndCornersWaitForLab05) {
-  GTEST_SKIP() << "no cube-map sampling in framework/texture yet (lab 05 adds it)";
-}
-
 }  // namespace
 }  // namespace texel::stress
