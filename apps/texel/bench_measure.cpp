@@ -102,6 +102,7 @@ GroundTruth render_ground_truth(const Scene& scene, int width, int height, int t
   exact_base.filter = Filter::Linear;
   exact_base.mip_mode = MipMode::None;
   exact_base.max_anisotropy = 1.0f;
+  exact_base.footprint = FootprintFilter::Probes;
   exact_base.supersample = truth.factor;
   PipelineOptions pipeline;
   pipeline.threads = threads;  // reference bodies, analytic derivatives (unused without mipmaps)

@@ -35,6 +35,7 @@ BenchVariant mip_variant(std::string name, MipMode mode, float anisotropy, std::
   v.filter = Filter::Linear;
   v.mip_mode = mode;
   v.max_anisotropy = anisotropy;
+  v.footprint = FootprintFilter::Probes;  // a scene's own EWA sampler would blur the comparison
   v.description = std::move(description);
   return v;
 }
@@ -64,11 +65,12 @@ std::vector<BenchVariant> bench_variants(const std::string& lab) {
       variants.push_back(mip_variant("aniso " + std::to_string(n), MipMode::Linear, float(n),
                                      "trilinear probes along the major axis, at most " + std::to_string(n)));
     }
-    BenchVariant ewa = mip_variant("ewa", MipMode::Linear, 1.0f, "elliptical weighted average");
-    ewa.available = false;
-    ewa.unavailable_reason = "the sampler offers no EWA filter (framework/texture/sampler.hpp)";
+    // EWA with the same eccentricity limit as the strongest probes, 16 (framework/sampling/ewa_filter.hpp).
+    BenchVariant ewa = mip_variant("ewa", MipMode::Linear, 16.0f,
+                                   "elliptical weighted average (Gaussian), major/minor at most 16, two levels blended");
+    ewa.footprint = FootprintFilter::Ewa;
     ewa.gl_expressible = false;
-    ewa.gl_note = "not measured";
+    ewa.gl_note = "GL has no EWA filter (its anisotropic filtering is the probes variants)";
     variants.push_back(ewa);
     for (int k : {2, 4}) {
       BenchVariant ss = mip_variant("ss " + std::to_string(k) + "x" + std::to_string(k), MipMode::Linear, 1.0f,
@@ -89,6 +91,7 @@ Scene apply_variant(const Scene& scene, const BenchVariant& variant) {
     if (variant.filter) sampler.mag_filter = sampler.min_filter = *variant.filter;
     if (variant.mip_mode) sampler.mip_mode = *variant.mip_mode;
     if (variant.max_anisotropy) sampler.max_anisotropy = *variant.max_anisotropy;
+    if (variant.footprint) sampler.footprint = *variant.footprint;
   }
   return changed;
 }

@@ -28,6 +28,7 @@ struct BenchVariant {
   std::optional<Filter> filter;  // both mag_filter and min_filter
   std::optional<MipMode> mip_mode;
   std::optional<float> max_anisotropy;
+  std::optional<FootprintFilter> footprint;  // probes (OpenGL's) or EWA
   perspective::InterpolationOptions interpolation;  // Exact unless the lab is perspective
   int supersample = 1;  // k: render at k x k the size, then box-filter down
 };

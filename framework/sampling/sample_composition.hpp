@@ -16,15 +16,18 @@
 //       // sampling_detail::checked, or the levels unchanged where they are known to be valid
 //   mipmap::AnisotropicFootprint anisotropic_footprint(vec2, vec2, float max_anisotropy) const;
 //   DownsampleFunction downsample() const;
+//   WrapIndexFunction wrap_index() const;   // lab 01's wrap_index (the EWA filter's wraps)
 //   vec4 levels(const Texture2D&, const mipmap::LevelBlend&, vec2 uv, Filter, const WrapModes&,
 //               ShadingCounters&) const;   // the filtered lookup(s) and blend_levels
 //
-// The isotropic case (every sampler unless max_anisotropy > 1) is the renderer's hot path and
-// is kept apart from the anisotropic one, so that neither's state weighs on the other's code.
+// The isotropic case (every sampler unless max_anisotropy > 1 or the footprint filter is EWA)
+// is the renderer's hot path and is kept apart from the anisotropic and EWA ones, so that
+// neither's state weighs on the other's code.
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 
+#include "framework/sampling/ewa_filter.hpp"
 #include "framework/sampling/sample_texture.hpp"
 
 namespace texel {
@@ -73,6 +76,18 @@ struct LevelChoice {
   mipmap::LevelBlend levels;
 };
 
+// The pyramid is a cache built once behind a call_once; every Texture2D lives in a
+// non-const object (Scene holds shared_ptr<Texture2D>), so casting const away is sound.
+template <class Labs>
+inline void ensure_pyramid(const Labs& labs, const Texture2D& texture, ShadingCounters& counters) {
+  if (!texture.pyramid_built()) [[unlikely]] {
+    if (const_cast<Texture2D&>(texture).ensure_pyramid(labs.downsample())) {
+      counters.pyramids_built += 1;
+      counters.mip_levels_built += std::uint64_t(texture.level_count() - 1);
+    }
+  }
+}
+
 template <class Labs>
 inline LevelChoice choose_levels(const Labs& labs, const Texture2D& texture, const Sampler& sampler, float lambda,
                                  ShadingCounters& counters) {
@@ -85,14 +100,7 @@ inline LevelChoice choose_levels(const Labs& labs, const Texture2D& texture, con
 
   // Minification: choose the levels (building the pyramid on first need).
   if (sampler.mip_mode == MipMode::None) return {false, mipmap::LevelBlend{0, 0, 0.0f}};
-  // The pyramid is a cache built once behind a call_once; every Texture2D lives in a
-  // non-const object (Scene holds shared_ptr<Texture2D>), so casting const away is sound.
-  if (!texture.pyramid_built()) [[unlikely]] {
-    if (const_cast<Texture2D&>(texture).ensure_pyramid(labs.downsample())) {
-      counters.pyramids_built += 1;
-      counters.mip_levels_built += std::uint64_t(texture.level_count() - 1);
-    }
-  }
+  ensure_pyramid(labs, texture, counters);
   const int max_level = texture.level_count() - 1;
   if (sampler.mip_mode == MipMode::Nearest) {
     const int level = labs.nearest_level(lambda, max_level);
@@ -153,20 +161,64 @@ inline vec4 compose_anisotropic(const Labs& labs, const Texture2D& texture, cons
   return sum / float(probes);
 }
 
-// The whole lookup. The anisotropic case stays out of line: it is rare, and its footprint,
-// probe loop and their registers would otherwise be paid for on every isotropic sample.
+// EWA (framework/sampling/ewa_filter.hpp): its own level choice from the minor axis, blended
+// between floor(lambda) and the next level as trilinear does (min_filter and mip_mode are not
+// used); magnification (lambda <= 0: the minor axis, times 2^bias, at most one texel of the
+// base level) is the mag filter on the base level, as in the other cases.
 template <class Labs>
-[[gnu::noinline]] vec4 compose_anisotropic_out_of_line(const Labs& labs, const Texture2D& texture,
-                                                       const Sampler& sampler, vec2 uv, vec2 duv_dx, vec2 duv_dy,
-                                                       ShadingCounters& counters, SampleTrace* trace) {
+inline vec4 compose_ewa(const Labs& labs, const Texture2D& texture, const Sampler& sampler, vec2 uv, vec2 duv_dx,
+                        vec2 duv_dy, ShadingCounters& counters, SampleTrace* trace) {
+  ++counters.texture_samples;
+  const vec2 size(float(texture.width()), float(texture.height()));
+  const EwaFootprint footprint = ewa_footprint(duv_dx * size, duv_dy * size, sampler.max_anisotropy);
+  const float rho = float(footprint.minor);
+  const float lambda = ewa_lod(footprint.minor, sampler.lod_bias, sampler.min_lod, sampler.max_lod);
+  if (!(lambda > 0.0f)) {
+    if (trace) *trace = SampleTrace{rho, lambda, true, 0, 0, 0.0f, 1};
+    return labs.levels(texture, mipmap::LevelBlend{0, 0, 0.0f}, uv, sampler.mag_filter, sampler.wrap, counters);
+  }
+  ensure_pyramid(labs, texture, counters);
+  const int max_level = texture.level_count() - 1;
+  // lambda > 0 here; above 64 it is past the last level of any texture (< 32 levels), and
+  // floor of it fits an int whatever max_lod a program sets.
+  const float whole = std::floor(std::min(lambda, 64.0f));
+  const int lower = std::min(int(whole), max_level);
+  const int upper = std::min(lower + 1, max_level);
+  const float weight = upper > lower ? lambda - whole : 0.0f;
+  if (trace) *trace = SampleTrace{rho, lambda, false, lower, upper, weight, 1};
+  const auto level_average = [&](int index) {
+    const TextureLevel& level = texture.level(index);
+    const vec2 level_scale(float(level.width) / size.x, float(level.height) / size.y);
+    return ewa_level_average(level, uv, ewa_level_ellipse(footprint, level_scale), sampler.wrap, labs.wrap_index(),
+                             counters.texels_fetched);
+  };
+  const vec4 color = level_average(lower);
+  if (!(weight > 0.0f)) return color;
+  return blend_levels(color, level_average(upper), weight);
+}
+
+// The whole lookup. The anisotropic and EWA cases stay out of line: they are rare, and their
+// footprints, loops and registers would otherwise be paid for on every isotropic sample.
+template <class Labs>
+[[gnu::noinline]] vec4 compose_footprint_out_of_line(const Labs& labs, const Texture2D& texture,
+                                                     const Sampler& sampler, vec2 uv, vec2 duv_dx, vec2 duv_dy,
+                                                     ShadingCounters& counters, SampleTrace* trace) {
+  if (sampler.footprint == FootprintFilter::Ewa) {
+    return compose_ewa(labs, texture, sampler, uv, duv_dx, duv_dy, counters, trace);
+  }
   return compose_anisotropic(labs, texture, sampler, uv, duv_dx, duv_dy, counters, trace);
+}
+
+// Whether a sampler takes the isotropic hot path (the batched samplers ask this too).
+inline bool isotropic_path(const Sampler& sampler) {
+  return !(sampler.max_anisotropy > 1.0f) && sampler.footprint == FootprintFilter::Probes;
 }
 
 template <class Labs>
 inline vec4 compose_sample(const Labs& labs, const Texture2D& texture, const Sampler& sampler, vec2 uv, vec2 duv_dx,
                            vec2 duv_dy, ShadingCounters& counters, SampleTrace* trace) {
-  if (sampler.max_anisotropy > 1.0f) [[unlikely]] {
-    return compose_anisotropic_out_of_line(labs, texture, sampler, uv, duv_dx, duv_dy, counters, trace);
+  if (!isotropic_path(sampler)) [[unlikely]] {
+    return compose_footprint_out_of_line(labs, texture, sampler, uv, duv_dx, duv_dy, counters, trace);
   }
   return compose_isotropic(labs, texture, sampler, uv, duv_dx, duv_dy, counters, trace);
 }

@@ -33,6 +33,7 @@ struct TableLabs {
     return sampling_detail::checked(levels, max_level);
   }
   DownsampleFunction downsample() const { return lab03.downsample; }
+  WrapIndexFunction wrap_index() const { return lab01.wrap_index; }
 
   vec4 levels(const Texture2D& texture, const mipmap::LevelBlend& levels, vec2 uv, Filter filter,
               const WrapModes& wrap, ShadingCounters& counters) const {

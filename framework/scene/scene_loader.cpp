@@ -258,8 +258,8 @@ class SceneReader {
 
   void read_sampler(const std::string& name, const Json& value, const Location& where) {
     ObjectReader r(value, where,
-                   {"mag_filter", "min_filter", "mip_mode", "wrap_u", "wrap_v", "border_color", "max_anisotropy",
-                    "lod_bias", "min_lod", "max_lod"},
+                   {"mag_filter", "min_filter", "mip_mode", "wrap_u", "wrap_v", "border_color", "footprint",
+                    "max_anisotropy", "lod_bias", "min_lod", "max_lod"},
                    "a sampler");
     Sampler s;
     const char* filters = "nearest, linear";
@@ -272,6 +272,9 @@ class SceneReader {
     if (const Json* v = r.find("wrap_u")) s.wrap.u = read_parsed(*v, r.at("wrap_u"), &parse_wrap, wraps);
     if (const Json* v = r.find("wrap_v")) s.wrap.v = read_parsed(*v, r.at("wrap_v"), &parse_wrap, wraps);
     if (const Json* v = r.find("border_color")) s.wrap.border_color = json::read_color(*v, r.at("border_color"));
+    if (const Json* v = r.find("footprint")) {
+      s.footprint = read_parsed(*v, r.at("footprint"), &parse_footprint, "probes, ewa");
+    }
     if (const Json* v = r.find("max_anisotropy")) s.max_anisotropy = json::read_float(*v, r.at("max_anisotropy"), 1.0, 16.0);
     if (const Json* v = r.find("lod_bias")) s.lod_bias = json::read_float(*v, r.at("lod_bias"), -16.0, 16.0);
     if (const Json* v = r.find("min_lod")) s.min_lod = json::read_float(*v, r.at("min_lod"), -1000.0, 1000.0);

@@ -90,6 +90,8 @@ Json sampler_json(const Sampler& s) {
   out["wrap_u"] = to_string(s.wrap.u);
   out["wrap_v"] = to_string(s.wrap.v);
   out["border_color"] = color_json(s.wrap.border_color);
+  // Written only when not the default, so that files written before the key existed still match.
+  if (s.footprint != FootprintFilter::Probes) out["footprint"] = to_string(s.footprint);
   out["max_anisotropy"] = number(s.max_anisotropy);
   out["lod_bias"] = number(s.lod_bias);
   out["min_lod"] = number(s.min_lod);
@@ -168,6 +170,7 @@ void compare_sampler(Differ& d, const std::string& p, const Sampler& a, const Sa
   d.same(p + "/wrap_u", std::string(to_string(a.wrap.u)), std::string(to_string(b.wrap.u)));
   d.same(p + "/wrap_v", std::string(to_string(a.wrap.v)), std::string(to_string(b.wrap.v)));
   d.same(p + "/border_color", a.wrap.border_color, b.wrap.border_color);
+  d.same(p + "/footprint", std::string(to_string(a.footprint)), std::string(to_string(b.footprint)));
   d.same(p + "/max_anisotropy", a.max_anisotropy, b.max_anisotropy);
   d.same(p + "/lod_bias", a.lod_bias, b.lod_bias);
   d.same(p + "/min_lod", a.min_lod, b.min_lod);

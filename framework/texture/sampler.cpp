@@ -29,6 +29,14 @@ const char* to_string(MipMode mode) {
   return "unknown";
 }
 
+const char* to_string(FootprintFilter footprint) {
+  switch (footprint) {
+    case FootprintFilter::Probes: return "probes";
+    case FootprintFilter::Ewa: return "ewa";
+  }
+  return "unknown";
+}
+
 // Each parser tries every value of its enum against to_string, so the names live in one place.
 bool parse_wrap(const std::string& name, Wrap& out) {
   for (Wrap wrap : {Wrap::Repeat, Wrap::MirroredRepeat, Wrap::ClampToEdge, Wrap::ClampToBorder}) {
@@ -54,6 +62,16 @@ bool parse_mip_mode(const std::string& name, MipMode& out) {
   for (MipMode mode : {MipMode::None, MipMode::Nearest, MipMode::Linear}) {
     if (name == to_string(mode)) {
       out = mode;
+      return true;
+    }
+  }
+  return false;
+}
+
+bool parse_footprint(const std::string& name, FootprintFilter& out) {
+  for (FootprintFilter footprint : {FootprintFilter::Probes, FootprintFilter::Ewa}) {
+    if (name == to_string(footprint)) {
+      out = footprint;
       return true;
     }
   }

@@ -9,6 +9,7 @@
 #include <limits>
 
 #include "framework/sampling/sample_composition.hpp"
+#include "labs/01_uv_mapping/uv_mapping.hpp"
 #include "labs/03_mipmap/mipmap.hpp"
 #include "reference/01_uv_mapping/lookup_kernels.hpp"
 #include "reference/03_mipmap/level_kernels.hpp"
@@ -62,6 +63,7 @@ struct InlineReferenceLabs {
   // [+0, 1), which sampling_detail::checked would return unchanged.
   mipmap::LevelBlend checked(mipmap::LevelBlend levels, int) const { return levels; }
   DownsampleFunction downsample() const { return &mipmap::reference::downsample; }
+  WrapIndexFunction wrap_index() const { return &uv_mapping::reference::wrap_index; }
 
   vec4 levels(const Texture2D& texture, const mipmap::LevelBlend& levels, vec2 uv, Filter filter,
               const WrapModes& wrap, ShadingCounters& counters) const {
@@ -498,7 +500,7 @@ struct LevelSizes {
 void sample_texture_all_reference(const Texture2D& texture, const Sampler& sampler, const Fragment* fragments,
                                   int count, vec4* colors, ShadingCounters& counters, SamplerBatchIsa isa) {
   if (count <= 0) return;
-  if (sampler.max_anisotropy > 1.0f) [[unlikely]] {
+  if (!sampling_detail::isotropic_path(sampler)) [[unlikely]] {  // anisotropic or EWA: fragment by fragment
     for (int i = 0; i < count; ++i) {
       const Fragment& f = fragments[i];
       colors[i] = sample_texture_all_reference(texture, sampler, f.uv, f.duv_dx, f.duv_dy, counters, nullptr);

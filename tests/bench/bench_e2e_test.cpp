@@ -1,5 +1,5 @@
 // End-to-end test of `texel bench --quick --out DIR`: the files exist and parse, every variant
-// DESIGN.md lists is there with a finite time and error (or marked unavailable with a reason),
+// DESIGN.md lists is there with a finite time and error (an unavailable one would be marked so, with a reason),
 // and the errors are ordered as they must be against the supersampled ground truth. The run
 // happens once, for the whole suite. No timing thresholds: times are only checked to be finite
 // and positive.
@@ -191,23 +191,22 @@ TEST_F(BenchQuick, JsonListsEveryVariantWithAFiniteTimeAndError) {
   }
 }
 
-TEST_F(BenchQuick, EwaIsReportedUnavailableWithAReasonAndNoNumbers) {
+TEST_F(BenchQuick, EwaIsMeasuredLikeTheOtherVariants) {
   for (const std::string& scene : kScenes) {
     const nlohmann::json& r = row(scene, "mipmap", "ewa");
     ASSERT_FALSE(r.is_null());
-    EXPECT_FALSE(r["available"].get<bool>());
-    EXPECT_FALSE(r.value("note", "").empty());
-    EXPECT_FALSE(r.contains("median_ms"));
-    EXPECT_FALSE(r.contains("flip_mean"));
+    EXPECT_TRUE(r["available"].get<bool>()) << scene << ": " << r.value("note", "");
+    EXPECT_TRUE(r.contains("median_ms")) << scene;
+    EXPECT_TRUE(r.contains("flip_mean")) << scene;
   }
-  // And the terminal table says so on the ewa line.
+  // And no line of the terminal table calls it unavailable.
   std::istringstream table(run_->out);
   std::string line;
-  int unavailable_lines = 0;
-  while (std::getline(table, line))
-    if (line.rfind("mipmap", 0) == 0 && line.find(" ewa ") != std::string::npos && line.find("unavailable") != std::string::npos)
-      ++unavailable_lines;
-  EXPECT_EQ(unavailable_lines, int(kScenes.size())) << run_->out;
+  while (std::getline(table, line)) {
+    if (line.rfind("mipmap", 0) == 0 && line.find(" ewa ") != std::string::npos) {
+      EXPECT_EQ(line.find("unavailable"), std::string::npos) << line;
+    }
+  }
 }
 
 TEST_F(BenchQuick, CsvParsesAndAgreesWithTheJson) {
@@ -251,7 +250,6 @@ TEST_F(BenchQuick, SvgChartsAreWellFormedAndLabelled) {
       // One circle per measured variant, plus the two legend markers; each variant named.
       std::size_t measured = 0;
       for (const std::string& variant : variants) {
-        if (variant == "ewa") continue;
         ++measured;
         EXPECT_NE(svg.find(">" + variant + "</text>"), std::string::npos) << where << ": " << variant << " unlabelled";
       }
@@ -270,7 +268,6 @@ TEST_F(BenchQuick, ParetoFrontHoldsTheFastestAndTheMostAccurate) {
       std::string fastest, best;
       double fastest_ms = 1e300, best_error = 1e300;
       for (const std::string& variant : variants) {
-        if (variant == "ewa") continue;
         if (value(scene, lab, variant, "median_ms") < fastest_ms) {
           fastest_ms = value(scene, lab, variant, "median_ms");
           fastest = variant;
@@ -358,6 +355,8 @@ TEST(BenchVsGl, WritesTheSpeedTargetAndFiniteRatiosOrSaysWhyNot) {
   for (const auto& r : json["results"]) {
     if (!r["compared"].get<bool>()) {
       EXPECT_FALSE(r.value("note", "").empty()) << r.dump();
+      // EWA is measured by `texel bench` but has no GL counterpart, and says so.
+      if (r["variant"] == "ewa") EXPECT_NE(r.value("note", "").find("no EWA"), std::string::npos) << r.dump();
       continue;
     }
     compared.insert(r["variant"].get<std::string>());

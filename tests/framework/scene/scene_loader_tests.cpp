@@ -199,6 +199,15 @@ TEST(SceneLoader, DefaultsOfAnEmptyScene) {
   EXPECT_EQ(scene.source, "empty.json");
 }
 
+TEST(SceneLoader, SamplerFootprintIsProbesUnlessTheSceneAsksForEwa) {
+  const Scene scene = parse_scene(R"({"samplers": {"e": {"footprint": "ewa"}, "p": {"footprint": "probes"}}})",
+                                  "footprint.json", ".");
+  ASSERT_EQ(scene.samplers.size(), 3u);
+  EXPECT_EQ(scene.samplers[0].footprint, FootprintFilter::Probes);  // the built-in default
+  EXPECT_EQ(scene.samplers[1].footprint, FootprintFilter::Ewa);
+  EXPECT_EQ(scene.samplers[2].footprint, FootprintFilter::Probes);
+}
+
 TEST(SceneLoader, ColorConversionOffReadsColorTexturesAsCodes) {
   const std::string text = R"({"color_conversion": false, "textures": {"ramp": {"file": "ramp.png", "encoding": "srgb"}}})";
   const Scene scene = parse_scene(text, "off.json", (test::data_dir() / "scene").string());
@@ -313,6 +322,7 @@ TEST(SceneLoader, BadInputNamesFileAndJsonPath) {
       {R"({"lights": [{"intensity": -1}]})", "/lights/0/intensity", "from 0.0"},
       // unknown names and choices
       {R"({"samplers": {"s": {"wrap_u": "wrap"}}})", "/samplers/s/wrap_u", "expected one of repeat, mirrored_repeat"},
+      {R"({"samplers": {"s": {"footprint": "elliptical"}}})", "/samplers/s/footprint", "expected one of probes, ewa"},
       {R"({"materials": {"m": {"model": "phong"}}})", "/materials/m/model", "expected one of unlit, blinn_phong"},
       {R"({"textures": {"t": {"procedural": "checker"}}, "materials": {"m": {"base_texture": {"texture": "t", "sampler": "nope"}}}})",
        "/materials/m/base_texture/sampler", "unknown sampler \"nope\" (samplers: default)"},
