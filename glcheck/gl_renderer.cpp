@@ -434,6 +434,11 @@ GlFrame GlRenderer::render(const Scene& scene, const GlRenderOptions& options) {
     objects.samplers.push_back(make_sampler(sampler, state_->max_anisotropy));
   if (state_->max_anisotropy < 1.0f)
     frame.notes.push_back("the driver has no anisotropic filtering: samplers are isotropic");
+  // GL has no elliptical filter; its nearest relative is anisotropic filtering with the same limit.
+  if (std::any_of(scene.samplers.begin(), scene.samplers.end(),
+                  [](const Sampler& s) { return s.footprint == FootprintFilter::Ewa; }))
+    frame.notes.push_back("GL has no EWA filter: samplers with \"footprint\": \"ewa\" are drawn with GL's "
+                          "anisotropic filtering at their max_anisotropy");
   std::vector<int> texture_use(scene.textures.size(), 0);  // 0 unused, 1 base only, 2 mipmapped
   for (const Object& object : scene.objects) {
     const Material& material = scene.materials[std::size_t(object.material)];

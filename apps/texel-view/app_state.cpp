@@ -145,6 +145,8 @@ std::string apply_sampler_edit(AppState& state, const std::string& edit) {
     if (!parse_wrap(value, key == "wrap_u" ? s.wrap.u : s.wrap.v)) {
       error = "expected repeat, mirrored_repeat, clamp_to_edge or clamp_to_border";
     }
+  } else if (key == "footprint") {
+    if (!parse_footprint(value, s.footprint)) error = "expected probes or ewa";
   } else if (key == "max_anisotropy") {
     if (std::string e = number(1.0f, 16.0f, s.max_anisotropy); !e.empty()) return e;
   } else if (key == "lod_bias") {
@@ -158,7 +160,8 @@ std::string apply_sampler_edit(AppState& state, const std::string& edit) {
     s = edited;
   } else {
     return "--sampler " + edit +
-           ": unknown key (mag_filter, min_filter, mip_mode, wrap_u, wrap_v, max_anisotropy, lod_bias, min_lod, max_lod)";
+           ": unknown key (mag_filter, min_filter, mip_mode, wrap_u, wrap_v, footprint, max_anisotropy, lod_bias, "
+           "min_lod, max_lod)";
   }
   if (!error.empty()) return "--sampler " + edit + ": " + error;
   state.scene_changed();

@@ -124,6 +124,7 @@ bool sampler_editor(Sampler& s) {
   const auto filter_name = [](Filter f) { return to_string(f); };
   const auto mip_name = [](MipMode m) { return to_string(m); };
   const auto wrap_name = [](Wrap w) { return to_string(w); };
+  const auto footprint_name = [](FootprintFilter f) { return to_string(f); };
   changed |= enum_combo("mag filter", s.mag_filter, {Filter::Nearest, Filter::Linear}, filter_name);
   changed |= enum_combo("min filter", s.min_filter, {Filter::Nearest, Filter::Linear}, filter_name);
   changed |= enum_combo("mip mode", s.mip_mode, {MipMode::None, MipMode::Nearest, MipMode::Linear}, mip_name);
@@ -133,6 +134,8 @@ bool sampler_editor(Sampler& s) {
   if (s.wrap.u == Wrap::ClampToBorder || s.wrap.v == Wrap::ClampToBorder) {
     changed |= ImGui::ColorEdit4("border", &s.wrap.border_color.x, ImGuiColorEditFlags_Float);
   }
+  // EWA chooses and blends its own levels: min filter and mip mode are then not used.
+  changed |= enum_combo("footprint", s.footprint, {FootprintFilter::Probes, FootprintFilter::Ewa}, footprint_name);
   changed |= ImGui::SliderFloat("anisotropy", &s.max_anisotropy, 1.0f, 16.0f, "%.0f");
   changed |= ImGui::SliderFloat("lod bias", &s.lod_bias, -4.0f, 4.0f, "%.2f");
   changed |= ImGui::DragFloatRange2("min/max lod", &s.min_lod, &s.max_lod, 0.05f, -1000.0f, 1000.0f, "%.2f", "%.2f",

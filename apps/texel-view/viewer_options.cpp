@@ -88,7 +88,7 @@ void add_viewer_options(CLI::App& app, ViewerOptions& o) {
   app.add_option("--span", o.span, "Pixels per span with --interpolation spans")->check(CLI::Range(1, 4096));
   app.add_option("--sampler", o.sampler_edits,
                  "Edit a sampler: INDEX:KEY=VALUE, KEY one of mag_filter, min_filter, mip_mode, wrap_u, wrap_v, "
-                 "max_anisotropy, lod_bias, min_lod, max_lod (repeatable)")
+                 "footprint, max_anisotropy, lod_bias, min_lod, max_lod (repeatable)")
       ->type_name("I:KEY=VALUE");
   app.add_option("--orbit", o.orbit, "Turn the camera: AZIMUTH,ELEVATION degrees")->check(pair_validator());
   app.add_option("--dolly", o.dolly, "Multiply the camera's distance to its target")->check(CLI::Range(0.001, 1000.0));

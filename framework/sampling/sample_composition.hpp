@@ -163,8 +163,11 @@ inline vec4 compose_anisotropic(const Labs& labs, const Texture2D& texture, cons
 
 // EWA (framework/sampling/ewa_filter.hpp): its own level choice from the minor axis, blended
 // between floor(lambda) and the next level as trilinear does (min_filter and mip_mode are not
-// used); magnification (lambda <= 0: the minor axis, times 2^bias, at most one texel of the
-// base level) is the mag filter on the base level, as in the other cases.
+// used). Magnification is decided on the major axis, as GL decides it on rho: only a footprint
+// at most one texel long in every direction (log2(major) + bias, clamped, <= 0) takes the mag
+// filter on the base level. A footprint longer than a texel in one direction but narrower in
+// the other is averaged by EWA on the base level (Heckbert 1989; pbrt does the same): the mag
+// filter there would be one bilinear tap for a footprint many texels long, and alias.
 template <class Labs>
 inline vec4 compose_ewa(const Labs& labs, const Texture2D& texture, const Sampler& sampler, vec2 uv, vec2 duv_dx,
                         vec2 duv_dy, ShadingCounters& counters, SampleTrace* trace) {
@@ -172,14 +175,17 @@ inline vec4 compose_ewa(const Labs& labs, const Texture2D& texture, const Sample
   const vec2 size(float(texture.width()), float(texture.height()));
   const EwaFootprint footprint = ewa_footprint(duv_dx * size, duv_dy * size, sampler.max_anisotropy);
   const float rho = float(footprint.minor);
-  const float lambda = ewa_lod(footprint.minor, sampler.lod_bias, sampler.min_lod, sampler.max_lod);
-  if (!(lambda > 0.0f)) {
-    if (trace) *trace = SampleTrace{rho, lambda, true, 0, 0, 0.0f, 1};
+  const float major_lambda = ewa_lod(footprint.major, sampler.lod_bias, sampler.min_lod, sampler.max_lod);
+  if (!(major_lambda > 0.0f)) {
+    if (trace) *trace = SampleTrace{float(footprint.major), major_lambda, true, 0, 0, 0.0f, 1};
     return labs.levels(texture, mipmap::LevelBlend{0, 0, 0.0f}, uv, sampler.mag_filter, sampler.wrap, counters);
   }
-  ensure_pyramid(labs, texture, counters);
+  // Minified along the major axis: the level follows the minor one, the base level at least.
+  const float lambda = std::max(ewa_lod(footprint.minor, sampler.lod_bias, sampler.min_lod, sampler.max_lod), 0.0f);
+  // A footprint whose minor axis is under a texel reads the base level only: no pyramid.
+  if (lambda > 0.0f) ensure_pyramid(labs, texture, counters);
   const int max_level = texture.level_count() - 1;
-  // lambda > 0 here; above 64 it is past the last level of any texture (< 32 levels), and
+  // lambda >= 0 here; above 64 it is past the last level of any texture (< 32 levels), and
   // floor of it fits an int whatever max_lod a program sets.
   const float whole = std::floor(std::min(lambda, 64.0f));
   const int lower = std::min(int(whole), max_level);

@@ -375,5 +375,25 @@ TEST(TrilinearGroundPlane, StaysInsideTheLodBandTheSpecAllows) {
   EXPECT_LT(difference.mean_absolute, 1.0 / 255.0);
 }
 
+// GL has no EWA filter: a scene that asks for one is drawn with GL's anisotropic filtering at
+// the sampler's max_anisotropy, pixel for pixel what the same scene with probes draws, and the
+// frame's notes say so (the bench's --vs-gl table lists EWA as not comparable for this reason).
+TEST(EwaSampler, IsDrawnByGlAsAnisotropicFilteringAndTheNotesSaySo) {
+  TEXEL_REQUIRE_GL(renderer);
+  Scene probes = ground_plane_scene(160, 90);
+  probes.samplers[0].max_anisotropy = 8.0f;
+  Scene ewa = probes;
+  ewa.samplers[0].footprint = FootprintFilter::Ewa;
+  const auto probes_frame = renderer->render(probes);
+  const auto ewa_frame = renderer->render(ewa);
+  const auto mentions_ewa = [](const std::vector<std::string>& notes) {
+    return std::any_of(notes.begin(), notes.end(), [](const std::string& n) { return n.find("EWA") != std::string::npos; });
+  };
+  EXPECT_TRUE(mentions_ewa(ewa_frame.notes));
+  EXPECT_FALSE(mentions_ewa(probes_frame.notes));
+  const ImageDifference difference = compare_images(ewa_frame.image, probes_frame.image, 0.0f);
+  EXPECT_EQ(difference.pixels_over_tolerance, 0) << "max difference " << difference.max_absolute;
+}
+
 }  // namespace
 }  // namespace texel::gl::testing

@@ -172,6 +172,10 @@ TEST(AppState, SamplerEditsFromTheCommandLine) {
   EXPECT_NE(apply_sampler_edit(state, "0:min_lod=5"), "");  // above max_lod
   EXPECT_EQ(state.scene.working.samplers[0].min_lod, -1000.0f);
   EXPECT_EQ(state.scene.working.samplers[0].lod_bias, 1.5f);
+  EXPECT_EQ(apply_sampler_edit(state, "0:footprint=ewa"), "");
+  EXPECT_EQ(state.scene.working.samplers[0].footprint, FootprintFilter::Ewa);
+  EXPECT_NE(apply_sampler_edit(state, "0:footprint=gaussian"), "");
+  EXPECT_EQ(state.scene.working.samplers[0].footprint, FootprintFilter::Ewa);
 }
 
 }  // namespace

@@ -269,7 +269,7 @@ TEST(EwaLookup, TheEllipseLiesAlongTheFootprintNotAcrossIt) {
 }
 
 TEST(EwaLookup, MagnificationUsesTheMagFilter) {
-  // Minor axis 0.5 texel: the sampler's mag filter (nearest here) on the base level, one texel.
+  // Both axes 0.5 texel: the sampler's mag filter (nearest here) on the base level, one texel.
   Texture2D texture("checker", make_checker(8, 8, 8, 8, vec4(1.0f), vec4(0.0f, 0.0f, 0.0f, 1.0f)));
   Sampler sampler = ewa_sampler();
   sampler.mag_filter = Filter::Nearest;
@@ -280,6 +280,49 @@ TEST(EwaLookup, MagnificationUsesTheMagFilter) {
   EXPECT_EQ(counters.texels_fetched, 1u);
   EXPECT_EQ(color, vec4(1.0f));
   EXPECT_FALSE(texture.pyramid_built());
+}
+
+TEST(EwaLookup, AFootprintLongerThanATexelIsAveragedEvenWhereItIsNarrowerThanOne) {
+  // 8 texels along u, half a texel along v: minified along its major axis, so EWA on the base
+  // level (Heckbert), not the mag filter, which would take one bilinear tap of a footprint 16
+  // texels long. Columns alternate white (even i) and black; uv is the center of texel (32, 32),
+  // a white one, where the mag filter gives exactly 1.
+  Texture2D texture("columns", level_from(64, 64, [](int i, int) {
+                      return i % 2 == 0 ? vec4(1.0f) : vec4(0.0f, 0.0f, 0.0f, 1.0f);
+                    }));
+  const vec2 uv(32.5f / 64, 32.5f / 64);
+  ShadingCounters counters;
+  SampleTrace trace;
+  const vec4 color = sample_texels(texture, ewa_sampler(), uv, {8.0f, 0.0f}, {0.0f, 0.5f}, counters, &trace);
+  EXPECT_FALSE(trace.magnified);
+  EXPECT_EQ(trace.level_lower, 0);
+  EXPECT_EQ(trace.level_weight, 0.0f);
+  EXPECT_FALSE(texture.pyramid_built()) << "a minor axis under a texel reads the base level only";
+
+  // The expected mean, in double with the exact Gaussian: the level's ellipse has A = 0.5^2 + 1,
+  // B = 0, C = 8^2 + 1 and F = AC (ewa_level_ellipse), so a texel at offset (e, d) from uv has
+  // r^2 = (A e^2 + C d^2) / F and weight exp(-2 r^2) - exp(-2) inside the ellipse.
+  const double a = 1.25, c = 65.0, f = a * c;
+  double weighted = 0.0, total = 0.0;
+  int inside = 0;
+  for (int j = 28; j <= 36; ++j) {
+    for (int i = 16; i <= 48; ++i) {
+      const double e = i - 32.0, d = j - 32.0;
+      const double r2 = (a * e * e + c * d * d) / f;
+      if (r2 >= 1.0) continue;
+      const double w = std::exp(-2.0 * r2) - std::exp(-2.0);
+      weighted += w * (i % 2 == 0 ? 1.0 : 0.0);
+      total += w;
+      ++inside;
+    }
+  }
+  // The filter's table holds each weight at its interval's midpoint: 128 intervals of r^2 and a
+  // slope of at most 2 put each weight within 1/128 of the exact one. A mean of values in [0, 1]
+  // moves by at most (1/128) * (texels read) / (total weight) when every weight moves that much.
+  const double bound = (1.0 / 128.0) * inside / total;
+  ASSERT_LT(bound, 0.1) << "the analysis is only useful well below the mag filter's error of 1/2";
+  EXPECT_NEAR(color.r, weighted / total, bound) << inside << " texels, total weight " << total;
+  EXPECT_EQ(counters.texels_fetched, std::uint64_t(inside));
 }
 
 TEST(EwaLookup, NoFiniteOrNonFiniteInputGivesNanOrInf) {
