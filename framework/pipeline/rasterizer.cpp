@@ -636,7 +636,7 @@ TileBuffers& thread_tile_buffers() {
   return buffers;
 }
 
-void fill_rows(vec4* row, std::size_t length, vec4 value) {
+void fill_row(vec4* row, std::size_t length, vec4 value) {
 #if defined(__SSE2__)
   // Four pixels an iteration: std::fill of vec4 spends more on the loop than on the stores.
   const __m128 color = _mm_loadu_ps(&value.x);
@@ -729,7 +729,7 @@ TileTarget begin_tile(const RasterContext& context, const TileRect& tile, TileBu
     const std::size_t local_begin = local.index(tile.min_x, y);
     if (local.color != nullptr) {
       if (context.clear) {
-        fill_rows(local.color + local_begin, row_length, context.clear_color);
+        fill_row(local.color + local_begin, row_length, context.clear_color);
       } else {
         std::copy_n(target.color.data() + begin, row_length, local.color + local_begin);
       }
