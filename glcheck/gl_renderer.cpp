@@ -21,6 +21,8 @@
 #include "framework/image/color.hpp"
 #include "framework/image/image_io.hpp"
 #include "framework/mesh/tangents.hpp"
+#include "framework/render/bounds.hpp"
+#include "framework/render/shadow_pass.hpp"
 #include "glcheck/egl_context.hpp"
 #include "glcheck/gl_shaders.hpp"
 #include "labs/03_mipmap/mipmap.hpp"
@@ -128,6 +130,20 @@ struct MeshBuffers {
   GLsizei index_count = 0;
 };
 
+// One light's depth pass, as texel::render_scene runs it: the light's view-projection from
+// light_view_projection over the bounds of every object, a square depth-only target of the
+// light's shadow_map_size, every object drawn without culling, with a slope-scaled bias.
+struct ShadowPass {
+  int light = 0;  // index into Scene::lights
+  int size = 0;
+  float slope_bias = 0.0f;
+  float bias = 0.0f;  // compared against in the lit shader
+  mat4 light_view_projection{1.0f};
+  std::vector<mat4> object_matrices;  // per DrawRecord: light_view_projection * model, in double
+  GLuint framebuffer = 0;
+  GLuint depth_texture = 0;
+};
+
 // Everything uploaded for one render, freed in one place whatever happens in between.
 struct SceneObjects {
   GLuint framebuffer = 0;
@@ -136,8 +152,13 @@ struct SceneObjects {
   std::vector<GLuint> samplers;
   std::vector<GLuint> textures;  // per scene texture, 0 if unused
   std::map<const Mesh*, MeshBuffers> meshes;
+  std::vector<ShadowPass> shadows;
 
   ~SceneObjects() {
+    for (ShadowPass& shadow : shadows) {
+      if (shadow.framebuffer != 0) glDeleteFramebuffers(1, &shadow.framebuffer);
+      if (shadow.depth_texture != 0) glDeleteTextures(1, &shadow.depth_texture);
+    }
     for (auto& [mesh, buffers] : meshes) {
       glDeleteVertexArrays(1, &buffers.vertex_array);
       glDeleteBuffers(5, buffers.buffers);
@@ -338,6 +359,30 @@ void make_framebuffer(SceneObjects& objects, int width, int height, const GlRend
   glBindRenderbuffer(GL_RENDERBUFFER, 0);
 }
 
+// A GL_DEPTH_COMPONENT32F texture of size x size as the only attachment of a framebuffer.
+// Its window row 0 (NDC y = -1) is texel row 0, as ShadowMap stores it; read with texelFetch,
+// so filtering and compare modes are off.
+void make_shadow_target(ShadowPass& shadow) {
+  glGenTextures(1, &shadow.depth_texture);
+  glBindTexture(GL_TEXTURE_2D, shadow.depth_texture);
+  glTexStorage2D(GL_TEXTURE_2D, 1, GL_DEPTH_COMPONENT32F, shadow.size, shadow.size);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_MODE, GL_NONE);
+  glBindTexture(GL_TEXTURE_2D, 0);
+  glGenFramebuffers(1, &shadow.framebuffer);
+  glBindFramebuffer(GL_FRAMEBUFFER, shadow.framebuffer);
+  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, shadow.depth_texture, 0);
+  glDrawBuffer(GL_NONE);
+  glReadBuffer(GL_NONE);
+  const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
+  if (status != GL_FRAMEBUFFER_COMPLETE)
+    throw std::runtime_error("OpenGL: the shadow map framebuffer is incomplete (status " + std::to_string(status) + ")");
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+}
+
 // What one object's draw needs, resolved once so the timed frames only issue GL calls.
 struct DrawRecord {
   const Object* object = nullptr;
@@ -369,6 +414,8 @@ struct GlRenderer::State {
   float max_anisotropy = 0.0f;
   std::string description;
   std::map<std::pair<MaterialModel, bool>, Program> programs;  // (model, perspective-correct)
+  Program depth_program;                                        // the shadow depth pass
+  GLint max_texture_size = 0;
 
   explicit State(const GlContextOptions& options)
       : context(EglContextOptions{options.threads, options.per_pixel_lod}) {}
@@ -379,6 +426,11 @@ struct GlRenderer::State {
       program.id =
           link_program(vertex_shader_source(perspective_correct), fragment_shader_source(model, perspective_correct));
     return program;
+  }
+
+  Program& depth() {
+    if (depth_program.id == 0) depth_program.id = link_program(depth_vertex_shader_source(), depth_fragment_shader_source());
+    return depth_program;
   }
 };
 
@@ -394,6 +446,7 @@ GlRenderer::GlRenderer(const GlContextOptions& options) : state_(std::make_uniqu
     if (name == "GL_ARB_texture_filter_anisotropic" || name == "GL_EXT_texture_filter_anisotropic")
       glGetFloatv(GL_MAX_TEXTURE_MAX_ANISOTROPY, &state_->max_anisotropy);
   }
+  glGetIntegerv(GL_MAX_TEXTURE_SIZE, &state_->max_texture_size);
   check_gl("context setup");
 }
 
@@ -402,6 +455,7 @@ GlRenderer::~GlRenderer() {
   try {
     state_->context.make_current();
     for (auto& [key, program] : state_->programs) glDeleteProgram(program.id);
+    if (state_->depth_program.id != 0) glDeleteProgram(state_->depth_program.id);
   } catch (const GlUnavailable&) {
     // The context is gone already; destroying it (below) frees its programs too.
   }
@@ -420,8 +474,6 @@ GlFrame GlRenderer::render(const Scene& scene, const GlRenderOptions& options) {
   const bool perspective_correct = options.interpolation != perspective::InterpolationMode::Affine;
   if (options.interpolation == perspective::InterpolationMode::AffineSpans)
     frame.notes.push_back("affine spans have no GL equivalent: drawn perspective-correct");
-  for (const Light& light : scene.lights)
-    if (light.casts_shadows) frame.notes.push_back("light " + light.name + " casts shadows: drawn without them");
   if (scene.lights.size() > std::size_t(max_shader_lights))
     frame.notes.push_back("only the first " + std::to_string(max_shader_lights) + " lights are drawn");
 
@@ -484,6 +536,43 @@ GlFrame GlRenderer::render(const Scene& scene, const GlRenderOptions& options) {
   }
   check_gl("uploading meshes and compiling shaders");
 
+  // Shadow passes, for the lights the lit shader takes. texel::render_scene skips them when no
+  // visible object is lit; GL makes them whenever any object is, which draws the same image.
+  const bool any_lit = std::any_of(draws.begin(), draws.end(), [](const DrawRecord& draw) {
+    return draw.material->model == MaterialModel::BlinnPhong;
+  });
+  std::vector<int> light_shadow(scene.lights.size(), -1);  // per light: index into objects.shadows
+  Bounds scene_bounds;  // as texel's plan: every object of the scene, visible or not
+  for (const Object& object : scene.objects)
+    if (object.mesh) scene_bounds.include(world_bounds(*object.mesh, object.transform));
+  for (std::size_t index = 0; index < scene.lights.size(); ++index) {
+    const Light& light = scene.lights[index];
+    if (!light.casts_shadows || !any_lit || index >= std::size_t(max_shader_lights)) continue;
+    if (int(objects.shadows.size()) == max_shader_shadow_maps) {
+      frame.notes.push_back("light " + light.name + " casts shadows: drawn without them (GL takes " +
+                            std::to_string(max_shader_shadow_maps) + " shadow maps)");
+      continue;
+    }
+    if (light.shadow_map_size < 1 || light.shadow_map_size > state_->max_texture_size) {
+      frame.notes.push_back("light " + light.name + " casts shadows: drawn without them (a " +
+                            std::to_string(light.shadow_map_size) + "-texel map is beyond this driver's textures)");
+      continue;
+    }
+    ShadowPass shadow;
+    shadow.light = int(index);
+    shadow.size = light.shadow_map_size;
+    shadow.slope_bias = light.shadow_slope_bias;
+    shadow.bias = light.shadow_bias;
+    shadow.light_view_projection = light_view_projection(light, scene_bounds);
+    for (const DrawRecord& draw : draws)
+      shadow.object_matrices.push_back(mat4(dmat4(shadow.light_view_projection) * dmat4(draw.object->transform)));
+    light_shadow[index] = int(objects.shadows.size());
+    objects.shadows.push_back(std::move(shadow));
+    make_shadow_target(objects.shadows.back());
+  }
+  if (!objects.shadows.empty()) state_->depth();
+  check_gl("making the shadow maps");
+
   auto bind_texture = [&](Program& program, const TextureBinding& binding, GLuint unit, const char* flag) {
     const bool bound = binding.bound();
     glUniform1i(program.location(flag), bound ? 1 : 0);
@@ -492,7 +581,46 @@ GlFrame GlRenderer::render(const Scene& scene, const GlRenderOptions& options) {
     glBindSampler(unit, bound ? objects.samplers[std::size_t(binding.sampler)] : 0);
   };
 
+  // texel's depth pass: z < stored, cleared to 1, no culling (closed and open meshes both
+  // cast), and a bias of slope_bias * max(|dz/dx|, |dz/dy|), which is glPolygonOffset(slope, 0)
+  // (GL 4.6 14.6.5; llvmpipe computes m as that maximum). Depth range (0, 1) maps NDC z to
+  // z * 0.5 + 0.5, the window depth texel stores.
+  auto draw_shadow_maps = [&]() {
+    if (objects.shadows.empty()) return;
+    Program& program = state_->depth();
+    glUseProgram(program.id);
+    glDisable(GL_SCISSOR_TEST);
+    glDisable(GL_BLEND);
+    glDisable(GL_CULL_FACE);
+    glDepthRange(0.0, 1.0);
+    glDepthMask(GL_TRUE);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glEnable(GL_POLYGON_OFFSET_FILL);
+    for (const ShadowPass& shadow : objects.shadows) {
+      glBindFramebuffer(GL_FRAMEBUFFER, shadow.framebuffer);
+      glViewport(0, 0, shadow.size, shadow.size);
+      glClearDepth(1.0);
+      glClear(GL_DEPTH_BUFFER_BIT);
+      glPolygonOffset(shadow.slope_bias, 0.0f);
+      for (std::size_t index = 0; index < draws.size(); ++index) {
+        glUniformMatrix4fv(program.location("u_light_model_view_projection"), 1, GL_FALSE,
+                           glm::value_ptr(shadow.object_matrices[index]));
+        glBindVertexArray(draws[index].mesh->vertex_array);
+        glDrawElements(GL_TRIANGLES, draws[index].mesh->index_count, GL_UNSIGNED_INT, nullptr);
+      }
+    }
+    glDisable(GL_POLYGON_OFFSET_FILL);
+    glBindVertexArray(0);
+    for (std::size_t slot = 0; slot < objects.shadows.size(); ++slot) {
+      glActiveTexture(GL_TEXTURE0 + FirstShadowMapUnit + GLuint(slot));
+      glBindTexture(GL_TEXTURE_2D, objects.shadows[slot].depth_texture);
+      glBindSampler(FirstShadowMapUnit + GLuint(slot), 0);
+    }
+  };
+
   auto draw_scene = [&]() {
+    draw_shadow_maps();
     glBindFramebuffer(GL_FRAMEBUFFER, objects.framebuffer);
     glViewport(0, 0, width, height);
     glDepthRange(0.0, 1.0);
@@ -534,6 +662,13 @@ GlFrame GlRenderer::render(const Scene& scene, const GlRenderOptions& options) {
           glUniform3fv(program.location(element_name("u_light_direction", index)), 1, glm::value_ptr(light.direction));
           glUniform3fv(program.location(element_name("u_light_position", index)), 1, glm::value_ptr(light.position));
           glUniform3fv(program.location(element_name("u_light_radiance", index)), 1, glm::value_ptr(radiance));
+          glUniform1i(program.location(element_name("u_light_shadow", index)), light_shadow[std::size_t(index)]);
+        }
+        for (std::size_t slot = 0; slot < objects.shadows.size(); ++slot) {
+          const ShadowPass& shadow = objects.shadows[slot];
+          glUniformMatrix4fv(program.location(element_name("u_shadow_matrix", int(slot))), 1, GL_FALSE,
+                             glm::value_ptr(shadow.light_view_projection));
+          glUniform1f(program.location(element_name("u_shadow_bias", int(slot))), shadow.bias);
         }
       }
       if (material.cull == CullMode::None) {

@@ -2,8 +2,8 @@
 // An independent OpenGL renderer of the project's scenes, for cross-checking the software
 // rasterizer's images and speed. It draws through EGL without a window or a pbuffer (Mesa's
 // surfaceless platform; llvmpipe on a machine without a GPU) into an offscreen framebuffer
-// object, with the same camera matrices, culling, textures, pyramid levels and sampler state
-// as texel::render_scene, and reads the result back into an Image (linear floats, top row first).
+// object, with the same camera matrices, culling, textures, pyramid levels, sampler state and
+// shadow maps as texel::render_scene, and reads the result back into an Image (linear floats, top row first).
 //
 // Nothing under framework/ includes this: only glcheck/, its tool and its tests link GL.
 #include <memory>

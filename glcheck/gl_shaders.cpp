@@ -8,7 +8,7 @@ std::string header(bool perspective_correct) {
   // One macro decides how every varying is interpolated; both stages declare it the same way.
   return std::string("#version 450 core\n") + "#define INTERPOLATION " +
          (perspective_correct ? "smooth" : "noperspective") + "\n#define MAX_LIGHTS " +
-         std::to_string(max_shader_lights) + "\n";
+         std::to_string(max_shader_lights) + "\n#define MAX_SHADOW_MAPS " + std::to_string(max_shader_shadow_maps) + "\n";
 }
 
 const char* vertex_body = R"GLSL(
@@ -58,8 +58,9 @@ void main() {
 }
 )GLSL";
 
-// ambient * albedo + sum over lights of (albedo * n.l + specular * max(0, n.h)^shininess) * radiance;
-// no shadows, no fall-off; back faces lit with the flipped normal.
+// ambient * albedo + sum over lights of (albedo * n.l + specular * max(0, n.h)^shininess) * radiance
+// * visibility; no fall-off; back faces lit with the flipped normal. Visibility is texel's
+// shadow_visibility: one texelFetch of the cell that texel's truncate-and-min index arithmetic picks.
 const char* blinn_phong_body = R"GLSL(
 uniform bool u_has_specular_texture;
 uniform bool u_has_normal_texture;
@@ -76,6 +77,13 @@ uniform int u_light_directional[MAX_LIGHTS];  // 1 directional, 0 point
 uniform vec3 u_light_direction[MAX_LIGHTS];   // the direction the light travels
 uniform vec3 u_light_position[MAX_LIGHTS];
 uniform vec3 u_light_radiance[MAX_LIGHTS];    // color * intensity
+uniform int u_light_shadow[MAX_LIGHTS];       // the light's shadow map, -1: it casts none
+
+uniform mat4 u_shadow_matrix[MAX_SHADOW_MAPS];  // the light's view-projection (world to clip)
+uniform float u_shadow_bias[MAX_SHADOW_MAPS];
+// GL_DEPTH_COMPONENT32F, compare mode off: .r is the stored window depth; row 0 is NDC y = -1
+// (GL's window row 0), as in texel's ShadowMap.
+layout(binding = 3) uniform sampler2D u_shadow_map[MAX_SHADOW_MAPS];
 
 vec3 safe_normalize(vec3 v, vec3 fallback) {
   float len = length(v);
@@ -87,6 +95,23 @@ vec3 direction_to_light(int index, vec3 position) {
   vec3 to_light = u_light_position[index] - position;
   float len = length(to_light);
   return len > 0.0 ? to_light / len : vec3(0.0, 1.0, 0.0);
+}
+
+// 1 lit, 0 in shadow (d2 - bias > d1); lit outside the map's [-1, 1]^2, beyond its far plane
+// and behind the light. `precise` keeps the compiler from fusing what texel rounds twice.
+float shadow_visibility(int map, vec3 world_position) {
+  precise vec4 clip = u_shadow_matrix[map] * vec4(world_position, 1.0);
+  if (!(clip.w > 0.0)) return 1.0;
+  precise vec3 ndc = clip.xyz / clip.w;
+  if (ndc.x < -1.0 || ndc.x > 1.0 || ndc.y < -1.0 || ndc.y > 1.0 || ndc.z > 1.0) return 1.0;
+  ivec2 size = textureSize(u_shadow_map[map], 0);
+  // M_d2t, then the cell: truncation of a non-negative value, the right/top edge kept inside.
+  precise float s = (ndc.x * 0.5 + 0.5) * float(size.x);
+  precise float t = (ndc.y * 0.5 + 0.5) * float(size.y);
+  ivec2 cell = ivec2(min(size.x - 1, int(s)), min(size.y - 1, int(t)));
+  float d1 = texelFetch(u_shadow_map[map], cell, 0).r;
+  precise float d2 = ndc.z * 0.5 + 0.5;
+  return d2 - u_shadow_bias[map] > d1 ? 0.0 : 1.0;
 }
 
 void main() {
@@ -113,15 +138,33 @@ void main() {
     vec3 to_light = direction_to_light(index, v_position);
     float n_dot_l = dot(normal, to_light);
     if (n_dot_l <= 0.0) continue;
+    int map = u_light_shadow[index];
+    float visibility = map >= 0 ? shadow_visibility(map, v_position) : 1.0;
+    if (visibility <= 0.0) continue;
     vec3 half_vector = safe_normalize(to_light + to_eye, normal);
     float n_dot_h = max(0.0, dot(normal, half_vector));
-    color += u_light_radiance[index] * (albedo.rgb * n_dot_l + specular * pow(n_dot_h, u_shininess));
+    color += u_light_radiance[index] * visibility * (albedo.rgb * n_dot_l + specular * pow(n_dot_h, u_shininess));
   }
   o_color = vec4(color, albedo.a);
 }
 )GLSL";
 
+// Depth only: the light's matrix times the model, multiplied in double on the CPU as texel's
+// vertex stage does. The fragment stage writes nothing; depth is the fixed-function one.
+const char* depth_vertex_body = R"GLSL(
+layout(location = 0) in vec3 a_position;
+uniform mat4 u_light_model_view_projection;
+void main() { gl_Position = u_light_model_view_projection * vec4(a_position, 1.0); }
+)GLSL";
+
+const char* depth_fragment_body = R"GLSL(
+void main() {}
+)GLSL";
+
 }  // namespace
+
+std::string depth_vertex_shader_source() { return header(true) + depth_vertex_body; }
+std::string depth_fragment_shader_source() { return header(true) + depth_fragment_body; }
 
 std::string vertex_shader_source(bool perspective_correct) { return header(perspective_correct) + vertex_body; }
 

@@ -50,7 +50,7 @@ texel::Scene load(const std::string& path) {
 int run(const CommandLine& command) {
   using namespace texel;
   Scene scene = load(command.scene_path);
-  // GL draws no shadows; this makes texel's renderer skip them too, for a like-for-like compare.
+  // Both renderers draw shadow maps; switching them off compares the lighting alone.
   if (command.no_shadows)
     for (Light& light : scene.lights) light.casts_shadows = false;
 
@@ -149,7 +149,7 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"ours", "gl"}));
   app.add_flag("--per-pixel-lod", command.per_pixel_lod, "one level of detail per pixel, not per 2x2 quad (llvmpipe)");
   app.add_flag("--compare", command.compare, "also render with texel::render_scene and print the differences");
-  app.add_flag("--no-shadows", command.no_shadows, "switch every light's shadows off (GL draws none)");
+  app.add_flag("--no-shadows", command.no_shadows, "switch every light's shadows off, in both renderers");
   app.add_option("--derivatives", command.derivatives, "texel's uv derivatives for --compare")
       ->check(CLI::IsMember({"analytic", "quad"}));
   app.add_option("--diff", command.diff_path, "with --compare: write |GL - texel| x 16 as a PNG");

@@ -23,7 +23,7 @@ namespace fs = std::filesystem;
 namespace {
 
 const std::vector<std::string> kBenchScenes = {"scenes/bench/ground_plane.json", "scenes/sphere_checker.json"};
-// The cross-check adds the wrap modes and a scene with shadows (which GL does not draw).
+// The cross-check adds the wrap modes and a scene with shadows (the depth compare).
 const std::vector<std::string> kGlScenes = {"scenes/bench/ground_plane.json", "scenes/sphere_checker.json",
                                             "scenes/wrap_modes.json", "scenes/lit_shadow.json"};
 

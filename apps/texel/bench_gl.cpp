@@ -13,6 +13,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "apps/texel/bench_gl_cube.hpp"
+#include "apps/texel/bench_gl_row.hpp"
 #include "apps/texel/bench_measure.hpp"
 #include "apps/texel/bench_progress.hpp"
 #include "apps/texel/bench_variants.hpp"
@@ -25,27 +27,6 @@ namespace texel::app {
 namespace {
 
 namespace fs = std::filesystem;
-
-// DESIGN.md's tolerance for filtered RGBA8 color: pixels with a channel off by more count.
-constexpr float kColorTolerance = 1.0f / 64.0f;
-
-struct GlRow {
-  std::string scene;
-  std::string lab;
-  std::string variant;
-  bool compared = false;
-  std::string note;  // why not compared
-  int width = 0;
-  int height = 0;
-  double texel_ms = 0.0;
-  double texel_cpu_ms = 0.0;
-  double gl_ms = 0.0;
-  double gl_cpu_ms = 0.0;
-  ImageError difference;              // GL's image as the reference
-  long long pixels_over_tolerance = 0;
-  double ratio() const { return gl_ms > 0.0 ? texel_ms / gl_ms : 0.0; }
-  double cpu_ratio() const { return gl_cpu_ms > 0.0 ? texel_cpu_ms / gl_cpu_ms : 0.0; }
-};
 
 struct Headline {
   bool measured = false;
@@ -70,12 +51,6 @@ gl::GlRenderOptions gl_options(int width, int height, perspective::Interpolation
   options.timed_frames = repeat;
   options.warmup_frames = 3;
   return options;
-}
-
-bool casts_shadows(const Scene& scene) {
-  for (const Light& light : scene.lights)
-    if (light.casts_shadows) return true;
-  return false;
 }
 
 std::string csv_quote(const std::string& text) {
@@ -108,7 +83,10 @@ int run_vs_gl(const BenchCommandOptions& options) {
 
   int steps = 0;
   for (const BenchLab& lab : labs) steps += int(bench_variants(lab.name).size());
-  ProgressLine progress(int(paths.size()) * steps + 1, options.progress);
+  // The cube panorama (bench_gl_cube.hpp) has no scene file and no lab yet (lab 05 will own
+  // it): it is measured when no --lab narrows the run.
+  const bool measure_cube = options.labs.empty();
+  ProgressLine progress(int(paths.size()) * steps + 1 + (measure_cube ? 1 : 0), options.progress);
 
   std::vector<GlRow> rows;
   std::vector<std::pair<std::string, std::vector<std::string>>> scene_notes;
@@ -117,12 +95,8 @@ int run_vs_gl(const BenchCommandOptions& options) {
     Scene scene = load_scene(path);
     const std::string name = fs::path(path).stem().string();
     const ivec2 size = bench_size(options, scene, true);
+    // Shadow-casting lights stay on: GL draws the same shadow maps (glcheck's depth pass).
     std::set<std::string> notes;
-    if (casts_shadows(scene)) {
-      notes.insert("the GL path draws no shadows: both renderers drew this scene with shadows off, so the shadow "
-                   "depth compare is not cross-checked");
-      for (Light& light : scene.lights) light.casts_shadows = false;
-    }
 
     if (name == "ground_plane" && !headline.measured) {
       // The foundation's speed target: the bench scene as written (trilinear, perspective-correct).
@@ -172,11 +146,37 @@ int run_vs_gl(const BenchCommandOptions& options) {
         row.texel_ms = ours.timing.median_wall_ms();
         row.texel_cpu_ms = ours.timing.median_cpu_ms();
         row.difference = image_error(gl_frame.image, ours.image, scene.color_conversion);
-        row.pixels_over_tolerance = gl::compare_images(gl_frame.image, ours.image, kColorTolerance).pixels_over_tolerance;
+        row.pixels_over_tolerance = gl::compare_images(gl_frame.image, ours.image, kGlColorTolerance).pixels_over_tolerance;
         rows.push_back(row);
       }
     }
     scene_notes.emplace_back(name, std::vector<std::string>(notes.begin(), notes.end()));
+  }
+  if (measure_cube) {
+    progress.step("cube_panorama: environment (nearest, linear; seamless on and off)");
+    CubeVsGlOptions cube;
+    cube.repeat = repeat;
+    cube.threads = threads;
+    if (options.quick) {
+      cube.width = 256;
+      cube.height = 128;
+    }
+    try {
+      for (const CubeVsGlRow& row : measure_cube_vs_gl(cube)) rows.push_back(row);  // the GlRow part
+    } catch (const std::exception& error) {
+      GlRow row;
+      row.scene = "cube_panorama";
+      row.lab = "environment";
+      row.variant = "all";
+      row.note = std::string("not measured: ") + error.what();
+      rows.push_back(row);
+    }
+    scene_notes.emplace_back(
+        "cube_panorama",
+        std::vector<std::string>{"no scene file: a synthetic cube of six " + std::to_string(cube.face_size) + "x" +
+                                 std::to_string(cube.face_size) + " faces drawn as a " + std::to_string(cube.width) +
+                                 "x" + std::to_string(cube.height) +
+                                 " latitude-longitude panorama; FLIP on the stored values (no sRGB)"});
   }
   progress.finish();
 
@@ -203,18 +203,18 @@ int run_vs_gl(const BenchCommandOptions& options) {
     out << "\n== " << scene_name << " ==\n";
     for (const std::string& note : notes) out << "note: " << note << "\n";
     char header[256];
-    std::snprintf(header, sizeof header, "%-12s %-12s %9s %9s %7s %7s %8s %7s %8s %7s\n", "lab", "variant", "texel ms",
+    std::snprintf(header, sizeof header, "%-12s %-20s %9s %9s %7s %7s %8s %7s %8s %7s\n", "lab", "variant", "texel ms",
                   "GL ms", "ratio", "cpu rt", "RMSE", "max", ">1/64 %", "FLIP");
     out << header;
     for (const GlRow& row : rows) {
       if (row.scene != scene_name) continue;
       char line[512];
       if (!row.compared) {
-        std::snprintf(line, sizeof line, "%-12s %-12s not compared: %s\n", row.lab.c_str(), row.variant.c_str(),
+        std::snprintf(line, sizeof line, "%-12s %-20s not compared: %s\n", row.lab.c_str(), row.variant.c_str(),
                       row.note.c_str());
       } else {
         const double percent = 100.0 * double(row.pixels_over_tolerance) / (double(row.width) * row.height);
-        std::snprintf(line, sizeof line, "%-12s %-12s %9.3f %9.3f %7.2f %7.2f %8.5f %7.4f %8.3f %7.4f\n", row.lab.c_str(),
+        std::snprintf(line, sizeof line, "%-12s %-20s %9.3f %9.3f %7.2f %7.2f %8.5f %7.4f %8.3f %7.4f\n", row.lab.c_str(),
                       row.variant.c_str(), row.texel_ms, row.gl_ms, row.ratio(), row.cpu_ratio(),
                       row.difference.pixels.rmse, row.difference.pixels.max_abs, percent, row.difference.flip_mean);
       }

@@ -35,6 +35,21 @@ double Timing::min_wall_ms() const {
   return wall_ms.empty() ? 0.0 : *std::min_element(wall_ms.begin(), wall_ms.end());
 }
 
+Timing time_repeated(const std::function<void()>& pass, int repeat, int warmups) {
+  for (int i = 0; i < warmups; ++i) pass();
+  Timing timing;
+  for (int i = 0; i < repeat; ++i) {
+    const double cpu_start = process_cpu_ms();
+    const auto wall_start = std::chrono::steady_clock::now();
+    pass();
+    const auto wall_end = std::chrono::steady_clock::now();
+    const double cpu_end = process_cpu_ms();
+    timing.wall_ms.push_back(std::chrono::duration<double, std::milli>(wall_end - wall_start).count());
+    timing.cpu_ms.push_back(cpu_end - cpu_start);
+  }
+  return timing;
+}
+
 TimedImage render_timed(const Scene& scene, const BenchVariant& variant, int width, int height,
                         const PipelineOptions& pipeline, int repeat) {
   const RenderOptions options = variant_render_options(variant, width, height, pipeline);
@@ -49,16 +64,7 @@ TimedImage render_timed(const Scene& scene, const BenchVariant& variant, int wid
     frame = render_scene(scene, options, std::move(frame));
     if (variant.supersample > 1) filtered = box_downsample(frame.image, variant.supersample, options.pipeline.threads);
   };
-  render_once();  // warm-up
-  for (int i = 0; i < repeat; ++i) {
-    const double cpu_start = process_cpu_ms();
-    const auto wall_start = std::chrono::steady_clock::now();
-    render_once();
-    const auto wall_end = std::chrono::steady_clock::now();
-    const double cpu_end = process_cpu_ms();
-    result.timing.wall_ms.push_back(std::chrono::duration<double, std::milli>(wall_end - wall_start).count());
-    result.timing.cpu_ms.push_back(cpu_end - cpu_start);
-  }
+  result.timing = time_repeated(render_once, repeat);
   result.image = variant.supersample > 1 ? std::move(filtered) : std::move(frame.image);
   return result;
 }

@@ -1,6 +1,7 @@
 #pragma once
 // The measuring pieces of `texel bench`: timed renders, the supersampled ground truth, box
 // downsampling and the error of an image against the truth.
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -22,6 +23,9 @@ struct Timing {
   double median_cpu_ms() const { return median(cpu_ms); }
   double min_wall_ms() const;
 };
+
+// `warmups` untimed calls of `pass`, then `repeat` timed ones.
+Timing time_repeated(const std::function<void()>& pass, int repeat, int warmups = 1);
 
 struct TimedImage {
   Image image;  // at the output size (after the box filter when supersampled)

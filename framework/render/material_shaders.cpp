@@ -106,11 +106,11 @@ float shadow_visibility(const ShadowMap& shadow, vec3 world_position, ShadingCou
   if (!(clip.w > 0.0f)) return 1.0f;  // behind the light
   const vec3 ndc = vec3(clip) / clip.w;
   if (ndc.x < -1.0f || ndc.x > 1.0f || ndc.y < -1.0f || ndc.y > 1.0f || ndc.z > 1.0f) return 1.0f;
-  const TextureLevel& map = shadow.depth;
-  // M_d2t: NDC [-1, 1] to texture coordinates [0, 1]; row 0 of the level is NDC y = -1.
-  const int i = std::min(map.width - 1, int((ndc.x * 0.5f + 0.5f) * float(map.width)));
-  const int j = std::min(map.height - 1, int((ndc.y * 0.5f + 0.5f) * float(map.height)));
-  const float d1 = map.at(i, j).x;
+  // M_d2t: NDC [-1, 1] to texture coordinates [0, 1]; cell row j counts up from NDC y = -1,
+  // the buffer's rows down from the top.
+  const int i = std::min(shadow.width - 1, int((ndc.x * 0.5f + 0.5f) * float(shadow.width)));
+  const int j = std::min(shadow.height - 1, int((ndc.y * 0.5f + 0.5f) * float(shadow.height)));
+  const float d1 = shadow.depth[std::size_t(shadow.height - 1 - j) * std::size_t(shadow.width) + std::size_t(i)];
   const float d2 = ndc.z * 0.5f + 0.5f;
   return d2 - shadow.bias > d1 ? 0.0f : 1.0f;
 }

@@ -9,8 +9,12 @@
 namespace texel {
 
 // A depth map rendered from a light, and how to find a world point in it.
+// The depth pass's buffer itself, kept as the pass wrote it (a copy into a texture level of
+// vec4 would cost a frame 64 MB of fresh memory for a 2048^2 map).
 struct ShadowMap {
-  TextureLevel depth;            // row 0 = bottom (NDC y = -1); window depth in [0, 1]
+  int width = 0;
+  int height = 0;
+  std::vector<float> depth;      // window depth in [0, 1], rows top first: row 0 is NDC y = +1
   mat4 light_view_projection{1.0f};
   float bias = 0.0f;             // subtracted from the point's depth before comparing
 };

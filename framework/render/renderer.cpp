@@ -56,7 +56,8 @@ void report_textures(const Scene& scene, const std::vector<const Material*>& vis
         stats.resources_built.push_back("pyramid " + texture.name() + " (" + std::to_string(texture.level_count()) +
                                         " levels" + (built_before[std::size_t(binding->texture)] ? ", built by an earlier frame" : "") +
                                         ")");
-      } else if (scene.samplers[std::size_t(binding->sampler)].mip_mode == MipMode::None) {
+      } else if (const Sampler& sampler = scene.samplers[std::size_t(binding->sampler)];
+                 sampler.mip_mode == MipMode::None && sampler.footprint == FootprintFilter::Probes) {  // EWA mipmaps anyway
         stats.resources_skipped.push_back("pyramid " + texture.name() + ": its sampler does not mipmap");
       } else {
         stats.resources_skipped.push_back("pyramid " + texture.name() + ": never minified");
@@ -160,7 +161,9 @@ Frame render_scene(const Scene& scene, const RenderOptions& options, Frame&& pre
       RenderTarget depth = RenderTarget::depth_only(light.shadow_map_size, light.shadow_map_size);
       stats.passes_ran.push_back(run_pass(depth, pass, options.pipeline));
       auto map = std::make_unique<ShadowMap>();
-      map->depth = depth.depth_level();
+      map->width = depth.width;
+      map->height = depth.height;
+      map->depth = std::move(depth.depth);
       map->light_view_projection = light_matrix;
       map->bias = light.shadow_bias;
       shaded.shadow = map.get();
