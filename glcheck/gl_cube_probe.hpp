@@ -1,10 +1,10 @@
 #pragma once
-// Samples a cube map with OpenGL at a list of directions, to cross-check texel's cube lookup
+// Samples a cube map with OpenGL, to cross-check texel's cube lookup
 // (framework/texture/cube_sampling.hpp). One fragment per direction: the directions go in an
-// RGBA32F texture, a fragment shader reads its own and writes textureLod(cube, d, 0) to an
-// RGBA32F target, which is read back. The cube is uploaded as RGBA32F, face f from
+// RGBA32F texture of width x height, a full-screen triangle's fragment shader reads its own and
+// writes textureLod(cube, d, 0) to an RGBA32F target of the same size, which is read back (row y
+// of the directions is row y of the result). The cube is uploaded as RGBA32F, face f from
 // faces[f].texels in storage order (row j = 0 first, so GL's t = 0 is row 0), base level only.
-// Internal to glcheck; it has its own EGL context (glcheck/egl_context.hpp).
 #include <memory>
 #include <string>
 #include <vector>
@@ -22,6 +22,36 @@ struct GlCubeProbeOptions {
   bool seamless = true;            // GL_TEXTURE_CUBE_MAP_SEAMLESS; off, the faces clamp to edge
 };
 
+// The GL objects of one cube and one image of directions, made once in `context` (which must
+// outlive this), drawn as often as wanted: the bench times draw(), the probe draws once.
+class GlCubePanorama {
+ public:
+  // The cube must be complete (cube_is_complete); directions.size() == width * height.
+  // Throws std::invalid_argument on bad sizes, std::runtime_error on a GL error.
+  GlCubePanorama(const EglContext& context, const TextureCube& cube, const std::vector<vec3>& directions, int width,
+                 int height);
+  ~GlCubePanorama();
+  GlCubePanorama(const GlCubePanorama&) = delete;
+  GlCubePanorama& operator=(const GlCubePanorama&) = delete;
+
+  // The filter and seamless state, and everything else a draw needs bound.
+  void prepare(const GlCubeProbeOptions& options);
+  // One draw of the whole image, finished (glFinish). Call prepare first.
+  void draw();
+  // The target, row-major in the directions' order.
+  std::vector<vec4> read();
+
+ private:
+  const EglContext& context_;
+  int width_ = 0;
+  int height_ = 0;
+  unsigned program_ = 0;
+  unsigned vertex_array_ = 0;
+  unsigned textures_[3] = {};  // directions, cube, target
+  unsigned framebuffer_ = 0;
+};
+
+// A probe with its own EGL context, for lists of directions.
 class GlCubeProbe {
  public:
   // Makes its own EGL display connection and GL 4.5 core context. Throws GlUnavailable.
@@ -40,8 +70,6 @@ class GlCubeProbe {
 
  private:
   std::unique_ptr<EglContext> context_;
-  unsigned program_ = 0;
-  unsigned vertex_array_ = 0;
   std::string description_;
 };
 

@@ -2,8 +2,6 @@
 
 #ifdef TEXEL_BENCH_HAVE_GL
 
-#define GL_GLEXT_PROTOTYPES 1
-#include <GL/glcorearb.h>
 #include <omp.h>
 
 #include <algorithm>
@@ -13,6 +11,7 @@
 
 #include "framework/texture/cube_sampling.hpp"
 #include "glcheck/egl_context.hpp"
+#include "glcheck/gl_cube_probe.hpp"
 #include "glcheck/gl_renderer.hpp"
 #include "glcheck/image_difference.hpp"
 
@@ -20,172 +19,31 @@ namespace texel::app {
 
 namespace {
 
-// A full-screen triangle from gl_VertexID alone.
-const char* kVertexSource = R"(#version 450 core
-void main() {
-  vec2 corner = vec2(float((gl_VertexID & 1) << 2) - 1.0, float((gl_VertexID & 2) << 1) - 1.0);
-  gl_Position = vec4(corner, 0.0, 1.0);
-}
-)";
-
-// Level 0 explicitly: the cube has no other level, and no derivatives are wanted.
-const char* kFragmentSource = R"(#version 450 core
-layout(binding = 0) uniform sampler2D directions;
-layout(binding = 1) uniform samplerCube cube;
-layout(location = 0) out vec4 color;
-void main() {
-  vec3 direction = texelFetch(directions, ivec2(gl_FragCoord.xy), 0).xyz;
-  color = textureLod(cube, direction, 0.0);
-}
-)";
-
-void check_gl(const char* step) {
-  const GLenum error = glGetError();
-  if (error == GL_NO_ERROR) return;
-  while (glGetError() != GL_NO_ERROR) {
-  }
-  throw std::runtime_error(std::string("cube panorama: OpenGL error 0x") + std::to_string(unsigned(error)) +
-                           " after " + step);
-}
-
-GLuint compile(GLenum stage, const char* source) {
-  const GLuint shader = glCreateShader(stage);
-  glShaderSource(shader, 1, &source, nullptr);
-  glCompileShader(shader);
-  GLint ok = GL_FALSE;
-  glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
-  if (ok != GL_TRUE) {
-    char log[2048] = {};
-    glGetShaderInfoLog(shader, sizeof log, nullptr, log);
-    glDeleteShader(shader);
-    throw std::runtime_error(std::string("cube panorama: shader does not compile: ") + log);
-  }
-  return shader;
-}
-
-// The GL side: the program, the cube, the directions and the target, made once; one draw per
-// frame. Owns its EGL context (glcheck's), so it can run beside a GlRenderer.
+// The GL side: glcheck's cube panorama in a context of its own (LP_NUM_THREADS = threads), so
+// it can run beside a GlRenderer; one draw per frame.
 class GlPanorama {
  public:
   GlPanorama(const TextureCube& cube, const std::vector<vec3>& directions, int width, int height, int threads)
-      : context_(gl::EglContextOptions{threads, false}), width_(width), height_(height) {
-    const GLuint vertex = compile(GL_VERTEX_SHADER, kVertexSource);
-    GLuint fragment = 0;
-    try {
-      fragment = compile(GL_FRAGMENT_SHADER, kFragmentSource);
-    } catch (...) {
-      glDeleteShader(vertex);
-      throw;
-    }
-    program_ = glCreateProgram();
-    glAttachShader(program_, vertex);
-    glAttachShader(program_, fragment);
-    glLinkProgram(program_);
-    glDeleteShader(vertex);
-    glDeleteShader(fragment);
-    GLint ok = GL_FALSE;
-    glGetProgramiv(program_, GL_LINK_STATUS, &ok);
-    if (ok != GL_TRUE) throw std::runtime_error("cube panorama: the program does not link");
-    glGenVertexArrays(1, &vertex_array_);
-    glGenTextures(3, textures_);
-    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    glPixelStorei(GL_PACK_ALIGNMENT, 1);
-
-    std::vector<vec4> packed(directions.size());
-    for (std::size_t k = 0; k < directions.size(); ++k) packed[k] = vec4(directions[k], 0.0f);
-    glActiveTexture(GL_TEXTURE0);
-    glBindTexture(GL_TEXTURE_2D, textures_[0]);
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, width, height, 0, GL_RGBA, GL_FLOAT, packed.data());
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, 0);
-
-    // Face f from faces[f] in storage order: GL's t = 0 is row 0, as cube_sampling.hpp says.
-    const int n = cube.faces[0].width;
-    glActiveTexture(GL_TEXTURE1);
-    glBindTexture(GL_TEXTURE_CUBE_MAP, textures_[1]);
-    for (int f = 0; f < 6; ++f)
-      glTexImage2D(GLenum(GL_TEXTURE_CUBE_MAP_POSITIVE_X + f), 0, GL_RGBA32F, n, n, 0, GL_RGBA, GL_FLOAT,
-                   cube.faces[f].texels.data());
-    glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_BASE_LEVEL, 0);
-    glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MAX_LEVEL, 0);
-    for (GLenum wrap : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R})
-      glTexParameteri(GL_TEXTURE_CUBE_MAP, wrap, GL_CLAMP_TO_EDGE);
-
-    glActiveTexture(GL_TEXTURE2);
-    glBindTexture(GL_TEXTURE_2D, textures_[2]);
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, width, height, 0, GL_RGBA, GL_FLOAT, nullptr);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, 0);
-    glBindTexture(GL_TEXTURE_2D, 0);  // the target is never sampled
-    glGenFramebuffers(1, &framebuffer_);
-    glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_);
-    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, textures_[2], 0);
-    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-      throw std::runtime_error("cube panorama: the RGBA32F framebuffer is not complete");
-    check_gl("setting up");
-  }
-
-  ~GlPanorama() {
-    try {
-      context_.make_current();
-      glBindFramebuffer(GL_FRAMEBUFFER, 0);
-      glDeleteFramebuffers(1, &framebuffer_);
-      glDeleteTextures(3, textures_);
-      glDeleteVertexArrays(1, &vertex_array_);
-      glDeleteProgram(program_);
-      glDisable(GL_TEXTURE_CUBE_MAP_SEAMLESS);
-    } catch (const gl::GlUnavailable&) {
-      // The context goes with its objects.
-    }
-  }
-  GlPanorama(const GlPanorama&) = delete;
-  GlPanorama& operator=(const GlPanorama&) = delete;
+      : context_(gl::EglContextOptions{threads, false}),
+        panorama_(context_, cube, directions, width, height),
+        width_(width),
+        height_(height) {}
 
   // Warm-up frames, then `repeat` timed ones into `times` (wall and CPU per frame); the image.
   Image draw(Filter filter, bool seamless, int warmup, int repeat, Timing& times) {
-    context_.make_current();
-    const GLint gl_filter = filter == Filter::Nearest ? GL_NEAREST : GL_LINEAR;
-    glActiveTexture(GL_TEXTURE1);
-    glBindTexture(GL_TEXTURE_CUBE_MAP, textures_[1]);
-    glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MIN_FILTER, gl_filter);
-    glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MAG_FILTER, gl_filter);
-    if (seamless)
-      glEnable(GL_TEXTURE_CUBE_MAP_SEAMLESS);
-    else
-      glDisable(GL_TEXTURE_CUBE_MAP_SEAMLESS);
-    glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_);
-    glViewport(0, 0, width_, height_);
-    glDisable(GL_BLEND);
-    glDisable(GL_DEPTH_TEST);
-    glUseProgram(program_);
-    glBindVertexArray(vertex_array_);
-    check_gl("choosing the sampler state");
-
+    panorama_.prepare({filter, seamless});
     // As GlRenderer: the first draws compile llvmpipe's shader variant for this state.
-    const auto draw = [] {
-      glDrawArrays(GL_TRIANGLES, 0, 3);
-      glFinish();
-    };
-    times = time_repeated(draw, repeat, std::max(0, warmup));
-    check_gl("drawing the panorama");
-
-    // Row y of the target is row y of the directions texture, so the read-back rows are in the
-    // directions' order (top row first, as the Image wants): no flip.
+    times = time_repeated([this] { panorama_.draw(); }, repeat, std::max(0, warmup));
     Image image(width_, height_);
-    glReadBuffer(GL_COLOR_ATTACHMENT0);
-    glReadPixels(0, 0, width_, height_, GL_RGBA, GL_FLOAT, image.pixels.data());
-    check_gl("reading the panorama back");
+    image.pixels = panorama_.read();  // the directions' order: top row first, as the Image wants
     return image;
   }
 
  private:
   gl::EglContext context_;
+  gl::GlCubePanorama panorama_;
   int width_ = 0;
   int height_ = 0;
-  GLuint program_ = 0;
-  GLuint vertex_array_ = 0;
-  GLuint textures_[3] = {};  // directions, cube, target
-  GLuint framebuffer_ = 0;
 };
 
 // texel's side: one warm-up, then `repeat` timed passes over the rows (render_timed's scheme;

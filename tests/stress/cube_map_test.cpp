@@ -28,10 +28,13 @@
 #include <vector>
 
 #include "framework/texture/cube_sampling.hpp"
+#include "tests/framework/texture/cube_face_points.hpp"
 #include "tests/stress/stress_support.hpp"
 
 namespace texel::stress {
 namespace {
+
+using texel::testing::face_point;
 
 constexpr double max_gradient = 0.9;                                   // A
 const double lipschitz = 1.5 * std::sqrt(2.0) * max_gradient;          // L, per radian
@@ -48,18 +51,6 @@ vec4 smooth_value(dvec3 d) {
   vec4 value(1.0f);
   for (int c = 0; c < 3; ++c) value[c] = float(0.5 + 0.5 * glm::dot(n, channel_axes[c]));
   return value;
-}
-
-// Texel centers from the spec's face table solved for the direction (as in the unit tests).
-dvec3 face_point(int face, double sc, double tc) {
-  switch (face) {
-    case 0: return {1.0, -tc, -sc};
-    case 1: return {-1.0, -tc, sc};
-    case 2: return {sc, 1.0, tc};
-    case 3: return {sc, -1.0, -tc};
-    case 4: return {sc, -tc, 1.0};
-    default: return {-sc, -tc, -1.0};
-  }
 }
 
 TextureCube smooth_cube(int n) {

@@ -9,6 +9,7 @@
 #include <limits>
 #include <string>
 
+#include "tests/framework/texture/cube_face_points.hpp"
 #include "tests/framework/texture/texture_test_support.hpp"
 
 namespace texel {
@@ -17,23 +18,11 @@ namespace {
 using testing::describe;
 using testing::finite4;
 using testing::near4;
+using testing::face_point;
 
 const char* face_name(CubeFace face) {
   static const char* names[6] = {"+X", "-X", "+Y", "-Y", "+Z", "-Z"};
   return names[int(face)];
-}
-
-// The point of face `face` at face coordinates (sc, tc) in [-1, 1], on the cube [-1, 1]^3:
-// the spec's table solved for the direction (e.g. +X has sc = -z, tc = -y, ma = x).
-dvec3 face_point(int face, double sc, double tc) {
-  switch (face) {
-    case 0: return {1.0, -tc, -sc};
-    case 1: return {-1.0, -tc, sc};
-    case 2: return {sc, 1.0, tc};
-    case 3: return {sc, -1.0, -tc};
-    case 4: return {sc, -tc, 1.0};
-    default: return {-sc, -tc, -1.0};
-  }
 }
 
 // The center of texel (i, j) of an N x N face, on the cube: s = (i + 1/2) / N, sc = 2 s - 1.
