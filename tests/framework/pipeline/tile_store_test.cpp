@@ -37,7 +37,16 @@ struct Layout {
   int threads;
 };
 
-class TileStore : public ::testing::TestWithParam<Layout> {};
+class TileStore : public ::testing::TestWithParam<Layout> {
+ protected:
+  // The tile size and thread count of this instance.
+  static PipelineOptions layout_options() {
+    PipelineOptions options;
+    options.tile_size = GetParam().tile_size;
+    options.threads = GetParam().threads;
+    return options;
+  }
+};
 
 TEST_P(TileStore, PassWithoutClearDrawsOntoWhatTheTargetHolds) {
   // NDC x from -1 to 0.5 covers the pixel centers 0.5 .. 74.5 (columns 0..74), every row. At
@@ -49,9 +58,7 @@ TEST_P(TileStore, PassWithoutClearDrawsOntoWhatTheTargetHolds) {
   pass.clear = false;
   pass.draws[0].blend = BlendMode::Additive;
   pass.draws[0].depth_write = true;
-  PipelineOptions options;
-  options.tile_size = GetParam().tile_size;
-  options.threads = GetParam().threads;
+  const PipelineOptions options = layout_options();
   RenderTarget target = patterned_target();
   run_pass(target, pass, options);
   for (int y = 0; y < kHeight; ++y) {
@@ -82,9 +89,7 @@ TEST_P(TileStore, DepthNotStoredStillTestsInsideThePassAndLeavesTheTargetDepth) 
     far_draw.shader = &blue;
     pass.draws = near_first ? std::vector<DrawCall>{near_draw, far_draw} : std::vector<DrawCall>{far_draw, near_draw};
     pass.store_depth = false;
-    PipelineOptions options;
-    options.tile_size = GetParam().tile_size;
-    options.threads = GetParam().threads;
+    const PipelineOptions options = layout_options();
     RenderTarget target = patterned_target();  // its depth must come through unchanged
     const RenderTarget before = target;
     run_pass(target, pass, options);
@@ -106,9 +111,7 @@ TEST_P(TileStore, ClearReachesEveryTileWhetherOrNotAnythingIsBinnedToIt) {
   PassDesc pass = test::single_draw_pass(mesh, &shader);
   pass.clear_color = vec4(0.25f, 0.5f, 0.75f, 1.0f);
   pass.clear_depth = 0.875f;
-  PipelineOptions options;
-  options.tile_size = GetParam().tile_size;
-  options.threads = GetParam().threads;
+  const PipelineOptions options = layout_options();
   RenderTarget target = patterned_target();
   run_pass(target, pass, options);
   for (int y = 0; y < kHeight; ++y) {
