@@ -115,14 +115,12 @@ add_library(texel_student_trap_objects OBJECT traps/student_traps.cpp)
 target_link_libraries(texel_student_trap_objects PUBLIC texel_base)
 add_library(texel_reference_trap_fused_objects OBJECT traps/reference_traps_fused.cpp)
 target_link_libraries(texel_reference_trap_fused_objects PUBLIC texel_base)
+# Each lab's reference traps: one source, compiled once per lab over its list of steps.
 foreach(lab IN LISTS TEXEL_LABS)
-  if(NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/traps/${lab}_traps.inl OR
-     NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/traps/reference_traps_${lab}.cpp)
-    message(FATAL_ERROR "lab ${lab} has no traps: add grading/traps/${lab}_traps.inl and reference_traps_${lab}.cpp "
-                        "(and include the .inl from traps/student_traps.cpp)")
-  endif()
-  add_library(texel_reference_trap_${lab}_objects OBJECT traps/reference_traps_${lab}.cpp)
+  add_library(texel_reference_trap_${lab}_objects OBJECT traps/reference_traps.cpp)
   target_link_libraries(texel_reference_trap_${lab}_objects PUBLIC texel_base)
+  target_compile_definitions(texel_reference_trap_${lab}_objects PRIVATE TEXEL_TRAP_LAB_NAME=${lab}
+                             TEXEL_TRAP_LAB_STEPS="labs/${TEXEL_LAB_DIR_${lab}}/${lab}_steps.def")
 endforeach()
 
 add_library(texel_runner_main_objects OBJECT runner_main.cpp)

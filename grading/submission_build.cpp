@@ -32,7 +32,8 @@ namespace {
 
 bool has_source_extension(const fs::path& path) {
   const std::string extension = path.extension().string();
-  return extension == ".cpp" || extension == ".cc" || extension == ".hpp" || extension == ".h" || extension == ".inl";
+  return extension == ".cpp" || extension == ".cc" || extension == ".hpp" || extension == ".h" || extension == ".inl" ||
+         extension == ".def";
 }
 
 bool is_translation_unit(const fs::path& path) {

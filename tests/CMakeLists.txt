@@ -18,7 +18,12 @@ foreach(area IN LISTS TEXEL_TEST_AREAS)
   endif()
   add_executable(${area}_tests ${area_sources})
   target_link_libraries(${area}_tests PRIVATE texel_framework GTest::gtest_main GTest::gmock)
-  texel_build_paths(${area}_tests TEXEL_SOURCE_DIR "${PROJECT_SOURCE_DIR}")
+  set(area_paths TEXEL_SOURCE_DIR "${PROJECT_SOURCE_DIR}")
+  if(area STREQUAL "labs")  # the registry test asks ctest about this tree's labels
+    list(APPEND area_paths TEXEL_BINARY_DIR "${PROJECT_BINARY_DIR}" TEXEL_CTEST_COMMAND "${CMAKE_CTEST_COMMAND}")
+    target_link_libraries(${area}_tests PRIVATE nlohmann_json::nlohmann_json)  # it reads the rubrics
+  endif()
+  texel_build_paths(${area}_tests ${area_paths})
   gtest_discover_tests(${area}_tests
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
     DISCOVERY_TIMEOUT 60)
@@ -77,6 +82,8 @@ endif()
 # The same tests run in the release and debug presets. Regular expressions over the gtest
 # names of each program's discovered tests, with the labels the program gives its tests:
 #   texel_label_no_asan(<dir> <test program> "<its labels>" <regex>...)
+# cli.render_hashes_unchanged (tests/cli/CMakeLists.txt) has the label too, for a reason of its
+# own: its pinned hashes are of the release build's images, so it runs once, in the release stage.
 function(texel_label_no_asan directory program labels)
   set(script ${CMAKE_CURRENT_BINARY_DIR}/${program}_no_asan.cmake)
   set(text "foreach(test IN LISTS ${program}_TESTS)\n")

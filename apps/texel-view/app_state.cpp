@@ -19,7 +19,7 @@ namespace {
 // student's lab 03 builds the pyramids.
 std::shared_ptr<const Scene> student_scene(LoadedScene& loaded, const LabSelection& labs) {
   auto scene = std::make_shared<Scene>(loaded.working);
-  if (labs.mipmap == LabImpl::Student) {
+  if (labs.lab("mipmap") == LabImpl::Student) {
     if (loaded.student_textures.size() != loaded.working.textures.size()) {
       loaded.student_textures.clear();
       for (const auto& texture : loaded.working.textures) {

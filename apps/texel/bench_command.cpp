@@ -95,9 +95,7 @@ std::vector<BenchLab> selected_labs(const BenchCommandOptions& options, LabSelec
   for (const std::string& name : lab_names()) {
     if (bench_variants(name).empty()) continue;
     if (!wanted.empty() && std::find(wanted.begin(), wanted.end(), name) == wanted.end()) continue;
-    LabSelection probe = selection;
-    const LabImpl impl = name == "uv_mapping" ? probe.uv_mapping : name == "perspective" ? probe.perspective : probe.mipmap;
-    labs.push_back({name, impl});
+    labs.push_back({name, selection.lab(name)});
   }
   return labs;
 }

@@ -106,8 +106,8 @@ int run_vs_gl(const BenchCommandOptions& options) {
       as_written.name = "as written";
       const TimedImage ours = render_timed(scene, as_written, size.x, size.y, pipeline, repeat);
       const gl::GlFrame gl_float = renderer->render(
-          scene, gl_options(size.x, size.y, perspective::InterpolationMode::Exact, selection.mipmap, repeat));
-      gl::GlRenderOptions fast = gl_options(size.x, size.y, perspective::InterpolationMode::Exact, selection.mipmap, repeat);
+          scene, gl_options(size.x, size.y, perspective::InterpolationMode::Exact, selection.lab("mipmap"), repeat));
+      gl::GlRenderOptions fast = gl_options(size.x, size.y, perspective::InterpolationMode::Exact, selection.lab("mipmap"), repeat);
       fast.color_format = gl::ColorFormat::Rgba8;
       fast.texture_format = gl::TextureFormat::Rgba8;
       const gl::GlFrame gl_rgba8 = renderer->render(scene, fast);
@@ -137,7 +137,7 @@ int run_vs_gl(const BenchCommandOptions& options) {
         }
         const Scene changed = apply_variant(scene, variant);
         const gl::GlFrame gl_frame =
-            renderer->render(changed, gl_options(size.x, size.y, variant.interpolation.mode, selection.mipmap, repeat));
+            renderer->render(changed, gl_options(size.x, size.y, variant.interpolation.mode, selection.lab("mipmap"), repeat));
         for (const std::string& note : gl_frame.notes) notes.insert(note);
         const TimedImage ours = render_timed(changed, variant, size.x, size.y, pipeline, repeat);
         row.compared = true;

@@ -1,21 +1,27 @@
 #include "framework/labs/lab_selection.hpp"
 
 #include "framework/core/error.hpp"
+#include "framework/labs/lab_registry.hpp"
 
 namespace texel {
 
 const std::vector<std::string>& lab_names() {
-  static const std::vector<std::string> names{"uv_mapping", "perspective", "mipmap"};
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> all;
+    for (const LabInfo& lab : lab_registry()) all.push_back(lab.name);
+    return all;
+  }();
   return names;
 }
 
 const std::vector<std::string>& lab_steps(const std::string& lab) {
-  // The markers of each lab's *_functions.inl, one per function, in the order of its Functions.
-  static const std::map<std::string, std::vector<std::string>> steps{
-      {"uv_mapping", {"L01.1", "L01.2", "L01.3", "L01.4", "L01.5"}},
-      {"perspective", {"L02.1", "L02.2"}},
-      {"mipmap", {"L03.1", "L03.2", "L03.3", "L03.4", "L03.5", "L03.6"}},
-  };
+  static const std::map<std::string, std::vector<std::string>> steps = [] {
+    std::map<std::string, std::vector<std::string>> all;
+    for (const LabInfo& info : lab_registry()) {
+      for (const LabStep& step : info.steps) all[info.name].push_back(step.marker);
+    }
+    return all;
+  }();
   static const std::vector<std::string> none;
   const auto found = steps.find(lab);
   return found == steps.end() ? none : found->second;
@@ -33,12 +39,7 @@ std::string lab_of_step(const std::string& marker) {
   return "";
 }
 
-LabImpl lab_choice(const LabSelection& selection, const std::string& lab) {
-  if (lab == "uv_mapping") return selection.uv_mapping;
-  if (lab == "perspective") return selection.perspective;
-  if (lab == "mipmap") return selection.mipmap;
-  return LabImpl::Reference;
-}
+bool is_lab(const std::string& name) { return find_lab(name) != nullptr; }
 
 void forget_steps_of(LabSelection& selection, const std::string& lab) {
   for (const std::string& step : lab_steps(lab)) selection.steps.erase(step);
@@ -46,13 +47,24 @@ void forget_steps_of(LabSelection& selection, const std::string& lab) {
 
 }  // namespace
 
+LabImpl LabSelection::lab(const std::string& name) const {
+  const auto found = labs.find(name);
+  return found == labs.end() ? LabImpl::Reference : found->second;
+}
+
+void LabSelection::set_lab(const std::string& name, LabImpl impl) {
+  apply_lab_choice(*this, name + "=" + to_string(impl));
+}
+
 LabImpl LabSelection::step(const std::string& marker) const {
   const auto found = steps.find(marker);
-  return found != steps.end() ? found->second : lab_choice(*this, lab_of_step(marker));
+  return found != steps.end() ? found->second : lab(lab_of_step(marker));
 }
 
 bool LabSelection::any_student() const {
-  if (uv_mapping == LabImpl::Student || perspective == LabImpl::Student || mipmap == LabImpl::Student) return true;
+  for (const auto& [name, impl] : labs) {
+    if (impl == LabImpl::Student) return true;
+  }
   for (const auto& [marker, impl] : steps) {
     if (impl == LabImpl::Student) return true;
   }
@@ -85,26 +97,20 @@ void apply_lab_choice(LabSelection& selection, const std::string& assignment) {
   } else {
     throw InputError("--lab " + assignment + ": '" + value + "' is neither student nor reference");
   }
-  if (name == "uv_mapping") {
-    selection.uv_mapping = impl;
-  } else if (name == "perspective") {
-    selection.perspective = impl;
-  } else if (name == "mipmap") {
-    selection.mipmap = impl;
-  } else if (name == "all") {
-    selection.uv_mapping = selection.perspective = selection.mipmap = impl;
+  if (name == "all") {
+    for (const std::string& lab : lab_names()) selection.labs[lab] = impl;
     selection.steps.clear();
-    return;
+  } else if (is_lab(name)) {
+    selection.labs[name] = impl;
+    forget_steps_of(selection, name);
   } else if (!lab_of_step(name).empty()) {
     selection.steps[name] = impl;
-    return;
   } else {
     std::string known;
     for (const auto& n : lab_names()) known += (known.empty() ? "" : ", ") + n;
     throw InputError("--lab " + assignment + ": unknown lab or step '" + name + "' (labs: " + known +
                      ", or all; steps: their markers, e.g. L01.1)");
   }
-  forget_steps_of(selection, name);
 }
 
 }  // namespace texel

@@ -11,28 +11,32 @@ namespace texel {
 enum class LabImpl { Reference, Student };
 
 struct LabSelection {
-  LabImpl uv_mapping = LabImpl::Reference;
-  LabImpl perspective = LabImpl::Reference;
-  LabImpl mipmap = LabImpl::Reference;
+  // Each lab's choice by name (`--lab mipmap=student`); a lab not listed runs the reference.
+  std::map<std::string, LabImpl> labs;
   // Single steps that run another body than their lab (`--lab L01.1=student`), keyed by the
   // step's marker: a student sees the one step just written while the lab's later steps,
   // still stubs, stay on the reference instead of painting the placeholder everywhere.
   std::map<std::string, LabImpl> steps;
 
+  // The choice of a whole lab.
+  LabImpl lab(const std::string& name) const;
+  // Sets a whole lab (its steps follow it): the same as apply_lab_choice("NAME=..."), so an
+  // unknown lab throws InputError.
+  void set_lab(const std::string& name, LabImpl impl);
   // The body step `marker` (e.g. "L03.2") runs: its own override, else its lab's choice.
   LabImpl step(const std::string& marker) const;
   // Whether any step of any lab runs the student's body.
   bool any_student() const;
 };
 
-// The lab names accepted by `--lab`, in lecture order.
+// The lab names accepted by `--lab`, in lecture order (from lab_registry()).
 const std::vector<std::string>& lab_names();
 
 // The step markers of a lab, in order (lab 01: L01.1 .. L01.5); empty for an unknown lab.
 const std::vector<std::string>& lab_steps(const std::string& lab);
 
 // Bit k set: step k of `lab` (in lab_steps order) runs the student's body. Each lab's
-// functions(const LabSelection&) builds its table from this.
+// functions(const LabSelection&) picks its table by this (framework/labs/lab_table.hpp).
 unsigned student_step_mask(const LabSelection& selection, const std::string& lab);
 
 // Applies one "NAME=student|reference" assignment, NAME a lab, a step marker or "all". A lab

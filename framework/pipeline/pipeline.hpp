@@ -58,7 +58,7 @@ struct PassDesc {
 struct PipelineOptions {
   int threads = 0;  // 0: all cores
   DerivativeMode derivatives = DerivativeMode::Analytic;
-  perspective::InterpolationOptions interpolation;
+  InterpolationOptions interpolation;
   LabSelection labs;  // whose perspective_barycentrics and interpolate_uv run
   int tile_size = 64;  // pixels per tile side
 };

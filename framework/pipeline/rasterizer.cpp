@@ -21,8 +21,6 @@
 namespace texel::pipeline_detail {
 namespace {
 
-using perspective::InterpolationMode;
-
 float finite_channel(float c) {
   if (c != c) return 0.0f;
   return std::clamp(c, -std::numeric_limits<float>::max(), std::numeric_limits<float>::max());

@@ -27,9 +27,9 @@ struct DrawState {
 
 // The lab bodies the fragment stage calls, chosen once per pass.
 struct FragmentLabs {
-  decltype(&perspective::reference::perspective_barycentrics) perspective_barycentrics;
-  decltype(&perspective::reference::affine_barycentrics) affine_barycentrics;
-  decltype(&uv_mapping::reference::interpolate_uv) interpolate_uv;
+  decltype(perspective::Functions::perspective_barycentrics) perspective_barycentrics;
+  decltype(perspective::Functions::affine_barycentrics) affine_barycentrics;
+  decltype(uv_mapping::Functions::interpolate_uv) interpolate_uv;
   bool any_student = false;  // check for placeholders around every fragment
 };
 
@@ -38,7 +38,7 @@ struct RasterContext {
   const std::vector<const SetupTriangle*>* triangles = nullptr;  // in submission order
   const std::vector<DrawState>* draws = nullptr;
   FragmentLabs labs;
-  perspective::InterpolationOptions interpolation;
+  InterpolationOptions interpolation;
   DerivativeMode derivatives = DerivativeMode::Analytic;
   bool clear = false;
   vec4 clear_color{0.0f};

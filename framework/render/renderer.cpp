@@ -183,7 +183,7 @@ Frame render_scene(const Scene& scene, const RenderOptions& options, Frame&& pre
   // Lecture spheres take their uvs from lab 01's sphere_uv, the reference's too: then a student
   // body that computes what the reference does gives the reference's image bit for bit.
   const SphereUvFunction sphere_uv = uv_mapping::functions(options.pipeline.labs).sphere_uv;
-  const bool student_sphere_uv = sphere_uv != &uv_mapping::reference::sphere_uv;
+  const bool student_sphere_uv = sphere_uv != uv_mapping::functions(LabImpl::Reference).sphere_uv;
   std::vector<std::unique_ptr<Mesh>> lab_meshes;
   for (const Object* object : visible) {
     const Material& material = scene.materials[std::size_t(object->material)];

@@ -45,9 +45,7 @@ std::string frame_stats_json(const FrameStats& stats, const Scene& scene, const 
   for (const SkippedPass& pass : stats.passes_skipped) skipped.push_back({{"name", pass.name}, {"reason", pass.reason}});
 
   nlohmann::json labs;
-  labs["uv_mapping"] = to_string(options.pipeline.labs.uv_mapping);
-  labs["perspective"] = to_string(options.pipeline.labs.perspective);
-  labs["mipmap"] = to_string(options.pipeline.labs.mipmap);
+  for (const std::string& lab : lab_names()) labs[lab] = to_string(options.pipeline.labs.lab(lab));
   for (const auto& [marker, impl] : options.pipeline.labs.steps) labs["steps"][marker] = to_string(impl);
 
   const nlohmann::json out = {

@@ -9,15 +9,15 @@
 //   float isotropic_rho(vec2 size, vec2 duv_dx, vec2 duv_dy) const;
 //       // scale_factor(bounded_derivative(duv_dx * size), bounded_derivative(duv_dy * size))
 //   float scale_factor(vec2 dtexel_dx, vec2 dtexel_dy) const;
-//   float level_of_detail(float rho, const mipmap::LodOptions&) const;
+//   float level_of_detail(float rho, const LodOptions&) const;
 //   int nearest_level(float lambda, int max_level) const;
-//   mipmap::LevelBlend trilinear_levels(float lambda, int max_level) const;
-//   mipmap::LevelBlend checked(mipmap::LevelBlend, int max_level) const;
+//   LevelBlend trilinear_levels(float lambda, int max_level) const;
+//   LevelBlend checked(LevelBlend, int max_level) const;
 //       // sampling_detail::checked, or the levels unchanged where they are known to be valid
-//   mipmap::AnisotropicFootprint anisotropic_footprint(vec2, vec2, float max_anisotropy) const;
+//   AnisotropicFootprint anisotropic_footprint(vec2, vec2, float max_anisotropy) const;
 //   DownsampleFunction downsample() const;
 //   WrapIndexFunction wrap_index() const;   // lab 01's wrap_index (the EWA filter's wraps)
-//   vec4 levels(const Texture2D&, const mipmap::LevelBlend&, vec2 uv, Filter, const WrapModes&,
+//   vec4 levels(const Texture2D&, const LevelBlend&, vec2 uv, Filter, const WrapModes&,
 //               ShadingCounters&) const;   // the filtered lookup(s) and blend_levels
 //
 // The isotropic case (every sampler unless max_anisotropy > 1 or the footprint filter is EWA)
@@ -63,7 +63,7 @@ inline float rebase(float u, Wrap wrap) {
 }
 
 // Level indices from lab code, made safe to index with.
-inline mipmap::LevelBlend checked(mipmap::LevelBlend levels, int max_level) {
+inline LevelBlend checked(LevelBlend levels, int max_level) {
   levels.lower = std::clamp(levels.lower, 0, max_level);
   levels.upper = std::clamp(levels.upper, 0, max_level);
   levels.weight = levels.weight > 0.0f ? std::min(levels.weight, 1.0f) : 0.0f;  // NaN -> 0
@@ -73,7 +73,7 @@ inline mipmap::LevelBlend checked(mipmap::LevelBlend levels, int max_level) {
 // What lambda decides (shared by both cases): magnification, or minification from `levels`.
 struct LevelChoice {
   bool magnified;
-  mipmap::LevelBlend levels;
+  LevelBlend levels;
 };
 
 // The pyramid is a cache built once behind a call_once; every Texture2D lives in a
@@ -96,10 +96,10 @@ inline LevelChoice choose_levels(const Labs& labs, const Texture2D& texture, con
   // min filter is NEAREST_MIPMAP_*, so that the transition is continuous; otherwise 0.
   const bool nearest_mipmap = sampler.min_filter == Filter::Nearest && sampler.mip_mode != MipMode::None;
   const float switch_over = sampler.mag_filter == Filter::Linear && nearest_mipmap ? 0.5f : 0.0f;
-  if (!(lambda > switch_over)) return {true, mipmap::LevelBlend{0, 0, 0.0f}};
+  if (!(lambda > switch_over)) return {true, LevelBlend{0, 0, 0.0f}};
 
   // Minification: choose the levels (building the pyramid on first need).
-  if (sampler.mip_mode == MipMode::None) return {false, mipmap::LevelBlend{0, 0, 0.0f}};
+  if (sampler.mip_mode == MipMode::None) return {false, LevelBlend{0, 0, 0.0f}};
   ensure_pyramid(labs, texture, counters);
   const int max_level = texture.level_count() - 1;
   if (sampler.mip_mode == MipMode::Nearest) {
@@ -109,7 +109,7 @@ inline LevelChoice choose_levels(const Labs& labs, const Texture2D& texture, con
   return {false, labs.checked(labs.trilinear_levels(lambda, max_level), max_level)};
 }
 
-inline mipmap::LodOptions lod_options(const Sampler& sampler) {
+inline LodOptions lod_options(const Sampler& sampler) {
   return {sampler.lod_bias, sampler.min_lod, sampler.max_lod};
 }
 
@@ -122,7 +122,7 @@ inline vec4 compose_isotropic(const Labs& labs, const Texture2D& texture, const 
   const float rho = labs.isotropic_rho(size, duv_dx, duv_dy);
   const float lambda = labs.level_of_detail(rho, lod_options(sampler));
   const LevelChoice choice = choose_levels(labs, texture, sampler, lambda, counters);
-  const mipmap::LevelBlend& levels = choice.levels;
+  const LevelBlend& levels = choice.levels;
   if (trace) *trace = SampleTrace{rho, lambda, choice.magnified, levels.lower, levels.upper, levels.weight, 1};
   return labs.levels(texture, levels, uv, choice.magnified ? sampler.mag_filter : sampler.min_filter, sampler.wrap,
                      counters);
@@ -135,12 +135,12 @@ inline vec4 compose_anisotropic(const Labs& labs, const Texture2D& texture, cons
   const vec2 size(float(texture.width()), float(texture.height()));
   const vec2 dtexel_dx = bounded_derivative(duv_dx * size);
   const vec2 dtexel_dy = bounded_derivative(duv_dy * size);
-  const mipmap::AnisotropicFootprint footprint =
+  const AnisotropicFootprint footprint =
       labs.anisotropic_footprint(dtexel_dx, dtexel_dy, sampler.max_anisotropy);
   const float rho = footprint.rho;
   const float lambda = labs.level_of_detail(rho, lod_options(sampler));
   const LevelChoice choice = choose_levels(labs, texture, sampler, lambda, counters);
-  const mipmap::LevelBlend& levels = choice.levels;
+  const LevelBlend& levels = choice.levels;
   if (choice.magnified) {
     if (trace) *trace = SampleTrace{rho, lambda, true, 0, 0, 0.0f, 1};
     return labs.levels(texture, levels, uv, sampler.mag_filter, sampler.wrap, counters);
@@ -178,7 +178,7 @@ inline vec4 compose_ewa(const Labs& labs, const Texture2D& texture, const Sample
   const float major_lambda = ewa_lod(footprint.major, sampler.lod_bias, sampler.min_lod, sampler.max_lod);
   if (!(major_lambda > 0.0f)) {
     if (trace) *trace = SampleTrace{float(footprint.major), major_lambda, true, 0, 0, 0.0f, 1};
-    return labs.levels(texture, mipmap::LevelBlend{0, 0, 0.0f}, uv, sampler.mag_filter, sampler.wrap, counters);
+    return labs.levels(texture, LevelBlend{0, 0, 0.0f}, uv, sampler.mag_filter, sampler.wrap, counters);
   }
   // Minified along the major axis: the level follows the minor one, the base level at least.
   const float lambda = std::max(ewa_lod(footprint.minor, sampler.lod_bias, sampler.min_lod, sampler.max_lod), 0.0f);

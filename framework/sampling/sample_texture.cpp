@@ -18,24 +18,24 @@ struct TableLabs {
                               sampling_detail::bounded_derivative(duv_dy * size));
   }
   float scale_factor(vec2 dx, vec2 dy) const { return lab03.scale_factor(dx, dy); }
-  float level_of_detail(float rho, const mipmap::LodOptions& options) const {
+  float level_of_detail(float rho, const LodOptions& options) const {
     return lab03.level_of_detail(rho, options);
   }
   int nearest_level(float lambda, int max_level) const { return lab03.nearest_level(lambda, max_level); }
-  mipmap::LevelBlend trilinear_levels(float lambda, int max_level) const {
+  LevelBlend trilinear_levels(float lambda, int max_level) const {
     return lab03.trilinear_levels(lambda, max_level);
   }
-  mipmap::AnisotropicFootprint anisotropic_footprint(vec2 dx, vec2 dy, float max_anisotropy) const {
+  AnisotropicFootprint anisotropic_footprint(vec2 dx, vec2 dy, float max_anisotropy) const {
     return lab03.anisotropic_footprint(dx, dy, max_anisotropy);
   }
   // Lab code may return any levels.
-  mipmap::LevelBlend checked(mipmap::LevelBlend levels, int max_level) const {
+  LevelBlend checked(LevelBlend levels, int max_level) const {
     return sampling_detail::checked(levels, max_level);
   }
   DownsampleFunction downsample() const { return lab03.downsample; }
   WrapIndexFunction wrap_index() const { return lab01.wrap_index; }
 
-  vec4 levels(const Texture2D& texture, const mipmap::LevelBlend& levels, vec2 uv, Filter filter,
+  vec4 levels(const Texture2D& texture, const LevelBlend& levels, vec2 uv, Filter filter,
               const WrapModes& wrap, ShadingCounters& counters) const {
     const auto lookup = filter == Filter::Nearest ? lab01.lookup_nearest : lab01.lookup_bilinear;
     const std::uint64_t texels = sampling_detail::texels_per_lookup(filter);

@@ -13,6 +13,12 @@ inline constexpr int kTrapExitCode = 97;
 
 #define TEXEL_TRAP_STRINGIFY_INNER(x) #x
 #define TEXEL_TRAP_STRINGIFY(x) TEXEL_TRAP_STRINGIFY_INNER(x)
-// Inside a *_traps.inl body: TEXEL_TRAP(lab, function).
-#define TEXEL_TRAP(lab, function) \
-  ::texel::grading::trap_unavailable("texel::" #lab "::" TEXEL_TRAP_STRINGIFY(TEXEL_TRAP_NAMESPACE) "::" #function)
+// A trap's body for step `function` of lab TEXEL_LAB_NAME in namespace TEXEL_TRAP_NAMESPACE
+// (student or reference).
+#define TEXEL_TRAP(function)                                                                        \
+  ::texel::grading::trap_unavailable("texel::" TEXEL_TRAP_STRINGIFY(TEXEL_LAB_NAME) "::" TEXEL_TRAP_STRINGIFY( \
+      TEXEL_TRAP_NAMESPACE) "::" #function)
+// A lab's list of steps (labs/NN_name/NAME_steps.def) read with this TEXEL_STEP defines a trap
+// per step. The parameters are named in the list and unused here.
+#define TEXEL_TRAP_STEP(number, function, result, parameters, arguments) \
+  result function parameters { TEXEL_TRAP(function); }

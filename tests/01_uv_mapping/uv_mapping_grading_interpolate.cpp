@@ -21,7 +21,7 @@ const char* const kStep = "L01.2 interpolate_uv";
 const char* const kHint =
     "uv = b0 * uv0 + b1 * uv1 + b2 * uv2, each weight with its own vertex: barycentric = (b0, b1, b2) = "
     "(1 - beta - gamma, beta, gamma), so b0 belongs to uv0. (The lecture's u0 + beta (u1 - u0) + gamma (u2 - u0) "
-    "is the same formula with beta = b1, gamma = b2.) See L01.2 in labs/01_uv_mapping/uv_mapping_functions.inl.";
+    "is the same formula with beta = b1, gamma = b2.) See L01.2 in labs/01_uv_mapping/uv_mapping_steps.def.";
 
 enum class Variant { Correct, Swap12, Swap01, Swap02, Shifted, DropFirst };
 
@@ -142,7 +142,7 @@ Image render_uv(const char* scene_json, int width, int height, LabImpl impl) {
   options.width = width;
   options.height = height;
   options.output = FrameOutput::Uv;
-  options.pipeline.labs.uv_mapping = impl;
+  options.pipeline.labs.set_lab("uv_mapping", impl);
   return render_scene(scene, options).image;
 }
 

@@ -23,12 +23,12 @@ const char* const kBilinearStep = "L01.5 lookup_bilinear";
 const char* const kNearestHint =
     "i = floor(u * W), j = floor(v * H) (std::floor: a cast to int rounds toward zero), each wrapped with "
     "wrap_index; return level.at(i, j), or wrap.border_color where an index is -1. Texel i covers "
-    "[i / W, (i + 1) / W); row j = 0 is v = 0. See L01.4 in labs/01_uv_mapping/uv_mapping_functions.inl.";
+    "[i / W, (i + 1) / W); row j = 0 is v = 0. See L01.4 in labs/01_uv_mapping/uv_mapping_steps.def.";
 const char* const kBilinearHint =
     "x = u * W - 1/2, y = v * H - 1/2 (texel centers are at (i + 1/2) / W); i0 = floor(x), j0 = floor(y); "
     "a = x - i0, b = y - j0; (1-a)(1-b) T(i0, j0) + a (1-b) T(i0+1, j0) + (1-a) b T(i0, j0+1) + a b T(i0+1, j0+1), "
     "each of the four indices wrapped with wrap_index (-1: wrap.border_color). See L01.5 in "
-    "labs/01_uv_mapping/uv_mapping_functions.inl.";
+    "labs/01_uv_mapping/uv_mapping_steps.def.";
 const char* const kWrapNote =
     " Your lookups call your wrap_index: if the L01.3 tests fail too, fix wrap_index first.";
 
@@ -344,7 +344,7 @@ Image render(const Scene& scene, int width, int height, LabImpl impl, FrameOutpu
   options.width = width;
   options.height = height;
   options.output = output;
-  options.pipeline.labs.uv_mapping = impl;
+  options.pipeline.labs.set_lab("uv_mapping", impl);
   return render_scene(scene, options).image;
 }
 

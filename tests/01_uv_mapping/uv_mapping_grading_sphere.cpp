@@ -23,7 +23,7 @@ const char* const kHint =
     "theta = arccos((z - z_c) / R) with the argument clamped to [-1, 1]; phi = atan2(y - y_c, x - x_c), "
     "plus 2 pi when it is negative (so phi is in [0, 2 pi)); u = phi / (2 pi), v = (pi - theta) / pi. At the poles "
     "(x = x_c and y = y_c, also when they are -0) phi is 0, and a point at the center must not give NaN. "
-    "See L01.1 in labs/01_uv_mapping/uv_mapping_functions.inl.";
+    "See L01.1 in labs/01_uv_mapping/uv_mapping_steps.def.";
 
 constexpr double kPi = std::numbers::pi;
 constexpr double kTwoPi = 2.0 * std::numbers::pi;

@@ -192,7 +192,7 @@ grading::GradedTest wrap_index_test(std::string id, std::string title, WrapCases
       if (!hints.empty()) hints += " ";
       hints += hint(mode);
     }
-    hints += " See L01.3 in labs/01_uv_mapping/uv_mapping_functions.inl.";
+    hints += " See L01.3 in labs/01_uv_mapping/uv_mapping_steps.def.";
     return failed_verdict(failure_message(kStep,
                                           std::to_string(failures) + " of " + std::to_string(inputs.size()) +
                                               " wrapped indices differ from the contract's.",

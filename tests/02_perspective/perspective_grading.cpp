@@ -436,7 +436,7 @@ grading::Outputs render_case(Step step, LabImpl impl, const ImageCase& image) {
   options.height = image.height;
   options.pipeline.interpolation = image.interpolation;
   options.pipeline.derivatives = image.derivatives;
-  options.pipeline.labs.perspective = impl;  // every other lab runs its reference
+  options.pipeline.labs.set_lab("perspective", impl);  // every other lab runs its reference
   outputs.images["color"] = render_scene(scene, options).image;
   // The probes last, on this thread: the pipeline resets the placeholder mark of every thread
   // it draws on (this one included), so only a call after rendering leaves a stub's mark for

@@ -237,7 +237,7 @@ inline SceneFacts scene_facts(const Scene& scene) {
 
 inline Image render(const Scene& scene, LabImpl impl, FrameOutput output) {
   RenderOptions options;
-  options.pipeline.labs.mipmap = impl;
+  options.pipeline.labs.set_lab("mipmap", impl);
   options.output = output;
   return render_scene(scene, options).image;
 }

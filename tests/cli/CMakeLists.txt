@@ -10,3 +10,10 @@ gtest_discover_tests(cli_tests
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
   PROPERTIES LABELS "cli"
   DISCOVERY_TIMEOUT 60)
+
+# Every scene renders to the bytes of render_hashes.txt (render_hashes.sh says when to rewrite
+# it). Release only: the pins are of the release build's arithmetic.
+add_test(NAME cli.render_hashes_unchanged
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render_hashes.sh $<TARGET_FILE:texel> ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_CURRENT_SOURCE_DIR}/render_hashes.txt)
+set_tests_properties(cli.render_hashes_unchanged PROPERTIES LABELS "cli;no_asan")

@@ -572,7 +572,7 @@ TEST(Release, ShipsNoSolutionInAnyForm) {
   // The planted mistakes (tests/*/mistakes/) are the reference but for one line each, and the
   // hidden tests and reference sources are the instructors' own: no file of the student tree
   // may be one of them, be where they were, or share their code. "Their code": the lines of
-  // such a file that are not in the lab's contract (stubs, *_functions.inl, headers students
+  // such a file that are not in the lab's contract (stubs, *_steps.def, headers students
   // get); a released file with 4 or more of them (all, if fewer) is a leak.
   const fs::path out = submissions() / "release_scan";
   const ProcessRun released = run(std::string(TEXEL_BINARY) + " release " + out.string());

@@ -48,7 +48,7 @@ TEST(PristineTree, TakesSourcesAndHeadersOnlyAndNeverEntersABuildFolder) {
   write(source / "framework/build-debug/generated.hpp", "#error never copied\n");
   write(source / "framework/builders/builder.hpp", "// a source folder whose name starts like build\n");
   write(source / "labs/01_uv_mapping/student/uv_mapping.cpp", "// stub\n");
-  write(source / "labs/01_uv_mapping/uv_mapping_functions.inl", "// contract\n");
+  write(source / "labs/01_uv_mapping/uv_mapping_steps.def", "// contract\n");
   fs::create_symlink("/etc/passwd", source / "framework/core/link.hpp");
   fs::create_directory_symlink(source / "framework/build", source / "framework/core/linked_folder");
   ASSERT_EQ(::mkfifo((source / "framework/core/pipe.hpp").c_str(), 0600), 0);
@@ -60,7 +60,7 @@ TEST(PristineTree, TakesSourcesAndHeadersOnlyAndNeverEntersABuildFolder) {
   EXPECT_EQ(files_in(destination),
             (std::vector<std::string>{"framework/builders/builder.hpp", "framework/core/types.cpp", "framework/core/types.hpp",
                                       "labs/01_uv_mapping/student/uv_mapping.cpp",
-                                      "labs/01_uv_mapping/uv_mapping_functions.inl"}));
+                                      "labs/01_uv_mapping/uv_mapping_steps.def"}));
   fs::remove_all(source);
   fs::remove_all(destination);
 }

@@ -180,7 +180,7 @@ TEST(RandomScenes, FiniteAndTheSameBitsOnEveryPath) {
     options.pipeline.interpolation.span = r.integer(1, 64);
     options.pipeline.tile_size = r.integer(0, 1) ? 64 : r.integer(8, 128);
     LabSelection all_student;
-    all_student.uv_mapping = all_student.perspective = all_student.mipmap = LabImpl::Student;
+    apply_lab_choice(all_student, "all=student");
     for (const FrameOutput output : {FrameOutput::Color, FrameOutput::Uv, FrameOutput::Lod}) {
       options.output = output;
       options.pipeline.threads = 0;

@@ -126,14 +126,14 @@ TEST(RenderWorker, StudentMipmapGetsItsOwnTextures) {
   const std::size_t mipmap = std::size_t(std::find(lab_names().begin(), lab_names().end(), "mipmap") - lab_names().begin());
   ASSERT_LT(mipmap, lab_names().size());
   set_lab(state, mipmap, LabImpl::Student);
-  EXPECT_EQ(state.pipeline.labs.mipmap, LabImpl::Student);
-  EXPECT_EQ(state.pipeline.labs.uv_mapping, LabImpl::Reference);
+  EXPECT_EQ(state.pipeline.labs.lab("mipmap"), LabImpl::Student);
+  EXPECT_EQ(state.pipeline.labs.lab("uv_mapping"), LabImpl::Reference);
   const RenderRequest request = state.make_request();
   for (std::size_t i = 0; i < request.student_scene->textures.size(); ++i) {
     EXPECT_NE(request.student_scene->textures[i], request.reference_scene->textures[i]);
     EXPECT_EQ(request.student_scene->textures[i]->base().texels, request.reference_scene->textures[i]->base().texels);
   }
-  EXPECT_EQ(request.reference_options.pipeline.labs.mipmap, LabImpl::Reference);
+  EXPECT_EQ(request.reference_options.pipeline.labs.lab("mipmap"), LabImpl::Reference);
 }
 
 TEST(RenderWorker, ARenderErrorIsReportedNotThrown) {

@@ -3,7 +3,7 @@
 // Each function below is a stand-in: it returns something harmless and calls
 // lab_placeholder("L01.K"), which makes the renderer paint the pixels that used it with a
 // magenta checker. Replace the body (and delete the placeholder call) to close the step.
-// The specification of every function is its comment in labs/01_uv_mapping/uv_mapping_functions.inl;
+// The specification of every function is its comment in labs/01_uv_mapping/uv_mapping_steps.def;
 // labs/01_uv_mapping/README.md walks through the steps, and
 //   build/release/grading/lab_grader --rubric tests/01_uv_mapping/rubric.json --step L01.K
 // runs one step's graded tests.

@@ -1,5 +1,5 @@
 // Lab 02 — perspective-correct interpolation: your code goes here.
-// The specification of each function is its comment in labs/02_perspective/perspective_functions.inl;
+// The specification of each function is its comment in labs/02_perspective/perspective_steps.def;
 // the steps, how to see them and how to test them are in labs/02_perspective/README.md.
 #include "labs/02_perspective/perspective.hpp"
 #include "framework/labs/placeholder.hpp"

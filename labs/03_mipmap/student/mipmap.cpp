@@ -3,7 +3,7 @@
 // Each function below is a stand-in: it returns something harmless and calls
 // lab_placeholder("L03.K"), which makes the renderer paint the pixels that used it with a
 // magenta checker. Replace the body (and delete the placeholder call) to close the step.
-// The specification of every function is its comment in labs/03_mipmap/mipmap_functions.inl.
+// The specification of every function is its comment in labs/03_mipmap/mipmap_steps.def.
 #include <algorithm>
 
 #include "framework/labs/placeholder.hpp"

@@ -137,7 +137,7 @@ TEST_P(BatchedPath, MatchesThePerFragmentPathBitForBit) {
   pipeline_detail::choose_kernel_isa(GetParam());
   const Mesh mesh = soup(11, 200);
   LabSelection per_fragment;
-  per_fragment.mipmap = LabImpl::Student;  // any student lab selects the per-fragment path; the shader samples nothing
+  per_fragment.set_lab("mipmap", LabImpl::Student);  // any student lab selects the per-fragment path; the shader samples nothing
   // Tiles 48 wide make runs shorter than a full run (kRunLength = 64); 200 wide make rows of
   // several runs, the last one partial.
   for (int tile_size : {48, 200}) {

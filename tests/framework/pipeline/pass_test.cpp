@@ -200,7 +200,7 @@ TEST(PipelinePlaceholders, StudentStubPaintsTheChecker) {
   const test::ConstantShader white(vec4(1));
   RenderTarget target = RenderTarget::color_and_depth(n, n);
   PipelineOptions options;
-  options.labs.perspective = LabImpl::Student;  // its stubs call lab_placeholder
+  options.labs.set_lab("perspective", LabImpl::Student);  // its stubs call lab_placeholder
   for (DerivativeMode derivatives : {DerivativeMode::Analytic, DerivativeMode::QuadDifferences}) {
     options.derivatives = derivatives;
     run_pass(target, test::single_draw_pass(mesh, &white), options);
@@ -228,7 +228,7 @@ TEST(PipelinePlaceholders, CheckerOnlyWhereAPlaceholderRan) {
   const Mesh mesh = ndc_rectangle(-1, -1, 1, 1, 0.0f);
   const HalfPlaceholderShader shader;
   PipelineOptions options;
-  options.labs.mipmap = LabImpl::Student;  // any student lab turns the checks on
+  options.labs.set_lab("mipmap", LabImpl::Student);  // any student lab turns the checks on
   for (DerivativeMode derivatives : {DerivativeMode::Analytic, DerivativeMode::QuadDifferences}) {
     options.derivatives = derivatives;
     RenderTarget target = RenderTarget::color_and_depth(n, n);

@@ -28,7 +28,7 @@ TEST(LabSteps, AStepChoiceOverridesOnlyThatStep) {
   const LabSelection selection = selection_of({"L01.3=student"});
   EXPECT_EQ(selection.step("L01.3"), LabImpl::Student);
   EXPECT_EQ(selection.step("L01.2"), LabImpl::Reference);
-  EXPECT_EQ(selection.uv_mapping, LabImpl::Reference);
+  EXPECT_EQ(selection.lab("uv_mapping"), LabImpl::Reference);
   EXPECT_TRUE(selection.any_student());
   EXPECT_FALSE(LabSelection{}.any_student());
 }

@@ -134,7 +134,7 @@ TEST(Planner, ObjectsOutsideTheViewAreNotDrawn) {
 TEST(Planner, StudentStubsPaintTheMagentaChecker) {
   Scene scene = textured_quad_scene(1.5f, 8);
   RenderOptions options;
-  options.pipeline.labs.uv_mapping = LabImpl::Student;
+  options.pipeline.labs.set_lab("uv_mapping", LabImpl::Student);
   const Frame frame = render_scene(scene, options);
   int magenta = 0;
   for (const vec4& p : frame.image.pixels) magenta += (p == vec4(1.0f, 0.0f, 1.0f, 1.0f));

@@ -199,7 +199,7 @@ TEST(AnisotropicSampling, MagnifiedFootprintsTakeOneLookup) {
 
 TEST(SamplingLabs, FromSelectsEachLabsTable) {
   LabSelection selection;
-  selection.mipmap = LabImpl::Student;
+  selection.set_lab("mipmap", LabImpl::Student);
   const SamplingLabs labs = SamplingLabs::from(selection);
   EXPECT_EQ(labs.uv_mapping, &uv_mapping::functions(LabImpl::Reference));
   EXPECT_EQ(labs.mipmap, &mipmap::functions(LabImpl::Student));

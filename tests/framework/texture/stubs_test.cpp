@@ -114,7 +114,8 @@ TEST(LabDispatch, ReferenceBodiesNeverMarkAPlaceholder) {
 
 TEST(StudentSampling, AllStubsTogetherGiveMagentaAndNoNaN) {
   LabSelection all_student;
-  all_student.uv_mapping = all_student.mipmap = LabImpl::Student;
+  all_student.set_lab("uv_mapping", LabImpl::Student);
+  all_student.set_lab("mipmap", LabImpl::Student);
   const SamplingLabs labs = SamplingLabs::from(all_student);
   Texture2D texture("t", TextureLevel(8, 8, vec4(0.25f)));
   for (float anisotropy : {1.0f, 8.0f}) {
@@ -134,7 +135,7 @@ TEST(StudentSampling, AllStubsTogetherGiveMagentaAndNoNaN) {
   // Only the mipmap lab on the student side: the stub's lambda (0) means magnification, so
   // the reference lookup returns the real texel, and the placeholder still shows the open step.
   LabSelection mipmap_student;
-  mipmap_student.mipmap = LabImpl::Student;
+  mipmap_student.set_lab("mipmap", LabImpl::Student);
   ShadingCounters counters;
   reset_placeholder();
   EXPECT_EQ(sample_texture(texture, Sampler{}, {0.3f, 0.7f}, {1.0f, 0.0f}, {0.0f, 1.0f},
