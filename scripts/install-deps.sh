@@ -14,6 +14,9 @@ packages=(
   # llvm for llvm-symbolizer (file:line in sanitizer reports)
   clang libclang-rt-14-dev llvm libomp-dev
   bubblewrap libssl-dev
+  # the slide decks (slides/CMakeLists.txt): pandoc writes each deck as one HTML file;
+  # tests/slides opens one in headless Chromium
+  pandoc chromium
 )
 
 missing=()
