@@ -52,6 +52,9 @@ endif()
 # docs/testing.md, "The stress suite").
 add_subdirectory(stress)
 
+# The slide decks as HTML, opened in headless Chromium (label slides).
+add_subdirectory(slides)
+
 # The OpenGL cross-check (skips itself where no EGL/OpenGL can be had).
 if(TARGET texel_gl)
   add_subdirectory(glcheck)
