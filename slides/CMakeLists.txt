@@ -1,5 +1,5 @@
-# Figures for the lecture slides, rendered by the reference: `cmake --build --preset release
-# --target slides` writes them to build/<preset>/slides/. Each lab adds its figures in
+# Figures for the lecture slides, rendered by the reference, and the decks that show them:
+# `cmake --build --preset release --target slides` writes both to build/<preset>/slides/. Each lab adds its figures in
 # slides/NN_name.cmake (with add_custom_command / add_custom_target and add_dependencies(slides ...)).
 # The figure tools are harness (cmake/harness_optimization.cmake); the reference they call is not.
 texel_harness_optimization()
@@ -44,14 +44,19 @@ elseif(TEXEL_SLIDE_DECKS)
     if(deck_title STREQUAL "")
       set(deck_title ${stem})
     endif()
-    # The figures the deck shows, ![...](NAME.png), all rendered into ${deck_dir}.
+    # The figures the deck shows, ![...](NAME.png): rendered into ${deck_dir}, or, for a picture
+    # that is not rendered, a file beside the deck in slides/.
     file(STRINGS ${deck} image_lines REGEX "!\\[[^]]*\\]\\([^)]+\\)")
     set(deck_figures)
     foreach(line IN LISTS image_lines)
       string(REGEX MATCHALL "!\\[[^]]*\\]\\([^)]+\\)" images "${line}")
       foreach(image IN LISTS images)
         string(REGEX REPLACE "^.*\\(([^) ]+).*$" "\\1" figure "${image}")
-        list(APPEND deck_figures ${deck_dir}/${figure})
+        if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${figure})
+          list(APPEND deck_figures ${CMAKE_CURRENT_SOURCE_DIR}/${figure})
+        else()
+          list(APPEND deck_figures ${deck_dir}/${figure})
+        endif()
       endforeach()
     endforeach()
     list(REMOVE_DUPLICATES deck_figures)
@@ -63,7 +68,7 @@ elseif(TEXEL_SLIDE_DECKS)
       COMMAND ${PANDOC} ${deck} --from markdown --to dzslides ${pandoc_embed} --fail-if-warnings
               --css ${CMAKE_CURRENT_SOURCE_DIR}/deck.css
               --include-after-body ${CMAKE_CURRENT_SOURCE_DIR}/deck-fit.html
-              --resource-path ${deck_dir} --metadata "pagetitle=${deck_title}" -o ${html}
+              --resource-path ${deck_dir}:${CMAKE_CURRENT_SOURCE_DIR} --metadata "pagetitle=${deck_title}" -o ${html}
       DEPENDS ${deck} ${deck_figures} ${CMAKE_CURRENT_SOURCE_DIR}/deck.css
               ${CMAKE_CURRENT_SOURCE_DIR}/deck-fit.html
       COMMENT "Slide deck ${stem}.html"
