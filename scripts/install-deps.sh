@@ -1,7 +1,17 @@
 #!/usr/bin/env bash
 # Installs every Debian package the build, the tests, the benchmarks and the viewer need.
 # Idempotent: packages already present are left alone. Run as root (or through sudo).
+#   --no-slides  leaves out pandoc and Chromium (about 600 MB), which only the slide decks and
+#                their test need: the autograder's image (grading/gradescope/setup.sh) has no use
+#                for them.
 set -euo pipefail
+with_slides=1
+if [ "${1:-}" = "--no-slides" ]; then
+  with_slides=0
+elif [ $# -gt 0 ]; then
+  echo "install-deps: unknown option '$1' (the only one is --no-slides)" >&2
+  exit 2
+fi
 
 packages=(
   build-essential cmake ninja-build pkg-config git
@@ -14,10 +24,12 @@ packages=(
   # llvm for llvm-symbolizer (file:line in sanitizer reports)
   clang libclang-rt-14-dev llvm libomp-dev
   bubblewrap libssl-dev
+)
+if [ "$with_slides" -eq 1 ]; then
   # the slide decks (slides/CMakeLists.txt): pandoc writes each deck as one HTML file;
   # tests/slides opens one in headless Chromium
-  pandoc chromium
-)
+  packages+=(pandoc chromium)
+fi
 
 missing=()
 for p in "${packages[@]}"; do

@@ -5,7 +5,7 @@
 set -euo pipefail
 root="${TEXEL_AUTOGRADER_ROOT:-/autograder}"
 tree="$root/source/texel"
-"$tree/scripts/install-deps.sh"
+"$tree/scripts/install-deps.sh" --no-slides  # no decks are built here
 cmake -S "$tree" -B "$tree/build/grade" -G Ninja -DCMAKE_BUILD_TYPE=Release \
   -DTEXEL_BUILD_VIEWER=OFF -DTEXEL_BUILD_BENCH=OFF -DTEXEL_BUILD_TESTS=OFF
 cmake --build "$tree/build/grade" --target texel_judge texel_runner_kit
