@@ -76,6 +76,7 @@ GradeContext make_context(const GradeOptions& options, std::vector<Rubric> rubri
   context.test_limits.file_bytes = 16ull << 20;
   context.phase_lock = options.phase_lock;
   context.run_seconds = options.run_seconds;
+  context.test_limits.start_seconds = options.start_seconds;
   context.build_limits.whole.wall_seconds = options.build_seconds;
   context.build_limits.whole.cpu_seconds = options.build_seconds;
   context.work_root = options.work_dir;
@@ -209,6 +210,7 @@ int grade_batch(const GradeOptions& options) {
                                     "--cpu", std::to_string(options.cpu_seconds), "--memory", std::to_string(options.memory_mib),
                                     "--build-timeout", std::to_string(options.build_seconds),
                                     "--phase-lock", phase_lock, "--run-timeout", std::to_string(options.run_seconds),
+                                    "--start-timeout", std::to_string(options.start_seconds),
                                     "--quiet"};
       for (const std::string& rubric : options.rubrics) args.insert(args.end(), {"--rubric", rubric});
       if (!options.kit.empty()) args.insert(args.end(), {"--kit", options.kit});
@@ -401,6 +403,9 @@ CLI::App* add_grade_command(CLI::App& app, GradeOptions& options) {
   grade->add_option("--run-timeout", options.run_seconds,
                     "Seconds (wall clock) for all the runs of a submission's tests together")
       ->check(CLI::Range(1.0, 36000.0));
+  grade->add_option("--start-timeout", options.start_seconds,
+                    "Seconds (wall clock) a runner may take to reach main(); if it does not, all its tests fail at once")
+      ->check(CLI::Range(0.1, 3600.0));
   grade->add_option("--work-dir", options.work_dir, "Where workspaces are made (default: $TMPDIR or /tmp)");
   grade->add_option("--build-cache", options.build_cache,
                     "Keep built runners in this folder and reuse them for identical submissions (instructors)");
@@ -409,6 +414,7 @@ CLI::App* add_grade_command(CLI::App& app, GradeOptions& options) {
   grade->add_flag("--quiet", options.quiet, "No progress lines");
   grade->add_option("--runner-request", options.runner_request)->group("");
   grade->add_option("--runner-out", options.runner_out)->group("");
+  grade->add_option("--runner-started-fd", options.runner_started_fd)->group("");
   grade->add_option("--slot", options.slot)->group("")->check(CLI::Range(0, 1000));
   grade->add_option("--phase-lock", options.phase_lock)->group("");
   return grade;
@@ -420,6 +426,7 @@ int run_grade_command(const GradeOptions& options, const GradeEnvironment& envir
       std::cerr << "texel grade: the judge runs no student code\n";
       return 2;
     }
+    report_started(options.runner_started_fd);
     // As a submission's runner does: end here, so no destructor of student code runs after the report.
     const int code = run_runner(options.runner_request, options.runner_out);
     std::cout.flush();

@@ -33,6 +33,7 @@ struct GradeOptions {
   int memory_mib = 1024;  // 8x what the reference needs at most (every test passes at 128 MiB)
   double build_seconds = 300.0;  // the whole build of a submission: wall clock, and CPU time summed
   double run_seconds = 480.0;    // all runs of a submission's tests together, wall clock
+  double start_seconds = 5.0;    // a runner must reach main() within this, or all its tests fail
   std::string work_dir;
   std::string build_cache;  // keep built runners here and reuse them for identical inputs
   bool keep_workspace = false;
@@ -41,6 +42,7 @@ struct GradeOptions {
   // Internal: act as the runner of one test (local grading), or the batch worker's slot.
   std::string runner_request;
   std::string runner_out;
+  int runner_started_fd = -1;
   int slot = 0;
   std::string phase_lock;  // a batch's (GradeContext::phase_lock)
 };

@@ -8,9 +8,11 @@
 #include <atomic>
 #include <cerrno>
 #include <chrono>
+#include <condition_variable>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <mutex>
 #include <regex>
 #include <thread>
 
@@ -47,7 +49,61 @@ struct PlannedTest {
   std::string outputs_path;
   SandboxLimits limits;      // those it ran with
   bool over_budget = false;  // not run, or stopped, because the submission's runs went over run_seconds
+  bool not_started = false;  // its runner did not reach main() within the start-up limit (this run or an earlier one)
 };
+
+// Whether a run was stopped before its runner reached main(): at the start-up limit, or at the
+// CPU time limit before it (a --cpu lower than the start-up limit).
+bool did_not_start(const SandboxResult& run, const SandboxLimits& limits) {
+  if (limits.start_seconds <= 0.0 || !run.launched || run.started) return false;
+  const bool cpu_limit = !run.exited && (run.signal == SIGXCPU || (run.signal == SIGKILL && run.cpu_seconds >= limits.cpu_seconds));
+  return run.start_timed_out || run.timed_out || cpu_limit;
+}
+
+// How far each runner (a lab's runner of visible or of hidden tests) got: its first run is
+// alone until it has started, so a runner that never starts is started (and killed) once and
+// the rest of its tests fail without running.
+class RunnerStarts {
+ public:
+  enum class State { Unknown, Probing, Started, Failed };
+  // Waits while another run of `runner` is starting. Returns Failed (do not run), Started, or
+  // Probing (this run is the probe: call started() or finished()).
+  State begin(const std::string& runner) {
+    std::unique_lock<std::mutex> lock(mutex_);
+    changed_.wait(lock, [&] { return states_[runner] != State::Probing; });
+    State& state = states_[runner];
+    if (state == State::Unknown) {
+      state = State::Probing;
+      return State::Probing;
+    }
+    return state;
+  }
+  void started(const std::string& runner) { set(runner, State::Started); }
+  // After the probe's run: failed at start-up, or ended before it started (an exit in a static
+  // initializer: each test then tries again, quickly).
+  void finished(const std::string& runner, bool failed) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    State& state = states_[runner];
+    if (state == State::Probing) state = failed ? State::Failed : State::Unknown;
+    changed_.notify_all();
+  }
+
+ private:
+  void set(const std::string& runner, State value) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    states_[runner] = value;
+    changed_.notify_all();
+  }
+  std::mutex mutex_;
+  std::condition_variable changed_;
+  std::map<std::string, State> states_;
+};
+
+std::string not_started_text(double seconds) {
+  return "the runner did not start within " + seconds_text(seconds) +
+         ": a static initializer or global constructor may spin (the constructors of global and static objects run "
+         "before `main`, before any test). Every test of this runner fails, and it was started only once.";
+}
 
 // The batch's phase lock (GradeContext::phase_lock), or nothing when there is none.
 class PhaseLock {
@@ -83,6 +139,10 @@ StudentSide student_side_from_run(const SandboxResult& run, const std::string& o
   }
   if (!run.launched) {
     side.failure = "grader error (not your fault): the runner could not be started: " + run.launch_error;
+    return side;
+  }
+  if (did_not_start(run, limits)) {
+    side.failure = not_started_text(limits.start_seconds);
     return side;
   }
   if (run.timed_out) {
@@ -186,15 +246,26 @@ std::vector<TestResult> run_and_judge(
   const std::vector<std::size_t>* phase = &visible;
   auto deadline = std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                                                           std::chrono::duration<double>(context.run_seconds));
+  RunnerStarts starts;
   auto worker = [&](const Sandbox& sandbox) {
     for (std::size_t n = next++; n < phase->size(); n = next++) {
       const std::size_t k = (*phase)[n];
       PlannedTest& test = plan[k];
       if (!test.runner) continue;
+      const std::string runner_name = test.lab + (phase == &hidden ? "/hidden" : "/visible");
+      const bool watch_start = context.test_limits.start_seconds > 0.0;
+      const RunnerStarts::State state = watch_start ? starts.begin(runner_name) : RunnerStarts::State::Started;
+      if (state == RunnerStarts::State::Failed) {
+        test.not_started = true;
+        if (context.progress) context.progress("not run: " + test.entry->test->id + " (its runner did not start)");
+        continue;
+      }
+      const bool probe = state == RunnerStarts::State::Probing;
       test.limits = context.test_limits;
       const double left = std::chrono::duration<double>(deadline - std::chrono::steady_clock::now()).count();
       if (left < 0.1) {
         test.over_budget = true;
+        if (probe) starts.finished(runner_name, false);
         continue;
       }
       test.limits.wall_seconds = std::min(test.limits.wall_seconds, left);
@@ -220,8 +291,14 @@ std::vector<TestResult> run_and_judge(
                          {"TMPDIR", scratch},
                          {"LANG", "C"},
                          {"OMP_NUM_THREADS", std::to_string(std::max(context.omp_threads, 1))}};
+      if (probe) job.on_started = [&starts, runner_name] { starts.started(runner_name); };
       test.run = sandbox.run(job, test.limits);
-      test.over_budget = test.run.timed_out && test.limits.wall_seconds < context.test_limits.wall_seconds;
+      // A run the submission's budget cut short of the start-up limit is over budget, not "not started".
+      const bool cut_by_budget = test.limits.wall_seconds < context.test_limits.wall_seconds;
+      test.not_started = did_not_start(test.run, test.limits) &&
+                         !(cut_by_budget && test.limits.wall_seconds <= test.limits.start_seconds);
+      if (probe) starts.finished(runner_name, test.not_started);
+      test.over_budget = !test.not_started && (test.run.timed_out || test.run.start_timed_out) && cut_by_budget;
       if (context.progress) context.progress("ran " + test.entry->test->id + " (" + seconds_text(test.run.wall_seconds) + ")");
     }
   };
@@ -247,6 +324,10 @@ std::vector<TestResult> run_and_judge(
     const GradedTest& graded = *test.entry->test;
     if (!test.runner) {
       results.push_back(unbuilt_result(graded, test.entry->settings, test.why_not));
+      continue;
+    }
+    if (test.not_started && !test.run.launched) {  // not run: an earlier run of its runner did not start
+      results.push_back(unbuilt_result(graded, test.entry->settings, not_started_text(context.test_limits.start_seconds)));
       continue;
     }
     if (test.over_budget) {
@@ -305,7 +386,8 @@ SubmissionResult grade_submission(const std::string& submission_dir, const Runne
     const std::string runner = entry->runner;
     const std::string hidden_runner = entry->hidden_runner.empty() ? entry->runner : entry->hidden_runner;
     return RunnerCommand([runner, hidden_runner](const std::string& request, const std::string& output, bool hidden) {
-      return std::vector<std::string>{hidden ? hidden_runner : runner, "--request", request, "--out", output};
+      return std::vector<std::string>{hidden ? hidden_runner : runner, "--request", request, "--out", output,
+                                      "--started-fd", std::to_string(kSandboxStartFd)};
     });
   });
   finish_result(result);
@@ -339,7 +421,8 @@ SubmissionResult grade_working_tree(const std::string& self, const GradeContext&
       context, workspace,
       [&](const std::string&, std::string&) -> std::optional<RunnerCommand> {
         return RunnerCommand([self](const std::string& request, const std::string& output, bool) {
-          return std::vector<std::string>{self, "grade", "--runner-request", request, "--runner-out", output};
+          return std::vector<std::string>{self, "grade", "--runner-request", request, "--runner-out", output,
+                                          "--runner-started-fd", std::to_string(kSandboxStartFd)};
         });
       },
       labs);

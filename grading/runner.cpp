@@ -1,5 +1,8 @@
 #include "grading/runner.hpp"
 
+#include <unistd.h>
+
+#include <cerrno>
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
@@ -76,17 +79,29 @@ int run_runner(const std::string& request_path, const std::string& output_path) 
   return kRunnerWroteReport;
 }
 
+void report_started(int fd) {
+  if (fd < 0) return;
+  const char byte = 'S';
+  while (::write(fd, &byte, 1) < 0 && errno == EINTR) {
+  }
+  ::close(fd);
+}
+
 int runner_main(int argc, char** argv) {
   std::string request_path;
   std::string output_path;
+  int started_fd = -1;
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string key = argv[i];
     if (key == "--request") {
       request_path = argv[i + 1];
     } else if (key == "--out") {
       output_path = argv[i + 1];
+    } else if (key == "--started-fd") {
+      started_fd = std::atoi(argv[i + 1]);
     }
   }
+  report_started(started_fd);
   if (request_path.empty() || output_path.empty()) {
     std::cerr << "usage: " << (argc > 0 ? argv[0] : "runner") << " --request FILE --out FILE\n";
     return kRunnerBadRequest;

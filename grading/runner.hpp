@@ -31,9 +31,14 @@ inline constexpr int kRunnerCannotWrite = 66;
 // `output_path`. Returns the exit code.
 int run_runner(const std::string& request_path, const std::string& output_path);
 
-// main() of a runner executable: `RUNNER --request FILE --out FILE`. Ends the process itself
-// (std::_Exit after flushing), so no student static destructor or atexit handler runs after
-// the report was written.
+// main() of a runner executable: `RUNNER --request FILE --out FILE [--started-fd N]`. Ends the
+// process itself (std::_Exit after flushing), so no student static destructor or atexit handler
+// runs after the report was written.
 int runner_main(int argc, char** argv);
+
+// Tells the judge that this process reached main(), by writing a byte to descriptor `fd` (the
+// sandbox's start pipe, kSandboxStartFd) and closing it. Every static initializer, the
+// student's included, has run by then; one that never ends is cut at the start-up limit.
+void report_started(int fd);
 
 }  // namespace texel::grading

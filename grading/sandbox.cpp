@@ -14,6 +14,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cctype>
 #include <chrono>
 #include <cmath>
@@ -93,6 +94,7 @@ std::string format_seconds(double seconds) {
 
 std::string SandboxResult::describe(const SandboxLimits& limits) const {
   if (!launched) return join({"could not be started: ", launch_error});
+  if (start_timed_out) return join({"did not start within ", format_seconds(limits.start_seconds), " (start-up limit)"});
   if (timed_out) return join({"was stopped after ", format_seconds(limits.wall_seconds), " (wall-clock limit)"});
   if (exited) {
     if (exit_code == kSetupFailed) return "could not be started (sandbox setup failed)";
@@ -166,7 +168,7 @@ Sandbox Sandbox::create(const std::string& level, int slot) {
     probe.level_ = SandboxLevel::Bubblewrap;
     // Built whole, not assigned member by member: assigning "/" to the string here is what
     // made GCC 12 report a -Wrestrict false positive (the inlined _M_replace) at -O3.
-    const SandboxJob job{{"/bin/sh", "-c", "exit 0"}, {}, std::string("/"), {}, {}};
+    const SandboxJob job{{"/bin/sh", "-c", "exit 0"}, {}, std::string("/"), {}, {}, {}};
     SandboxLimits limits;
     limits.wall_seconds = 10.0;
     const SandboxResult result = probe.run(job, limits);
@@ -263,12 +265,22 @@ SandboxResult Sandbox::run(const SandboxJob& job, const SandboxLimits& limits) c
     result.launch_error = join({"pipe: ", std::strerror(errno)});
     return result;
   }
+  // The start pipe: the program writes a byte to kSandboxStartFd once it has started.
+  const bool watch_start = limits.start_seconds > 0.0;
+  int start_fds[2] = {-1, -1};
+  if (watch_start && ::pipe2(start_fds, O_CLOEXEC) != 0) {
+    result.launch_error = join({"pipe: ", std::strerror(errno)});
+    ::close(pipe_fds[0]);
+    ::close(pipe_fds[1]);
+    return result;
+  }
   const auto start = std::chrono::steady_clock::now();
   const pid_t pid = ::fork();
   if (pid < 0) {
     result.launch_error = join({"fork: ", std::strerror(errno)});
-    ::close(pipe_fds[0]);
-    ::close(pipe_fds[1]);
+    for (const int fd : {pipe_fds[0], pipe_fds[1], start_fds[0], start_fds[1]}) {
+      if (fd >= 0) ::close(fd);
+    }
     return result;
   }
   if (pid == 0) {
@@ -279,7 +291,17 @@ SandboxResult Sandbox::run(const SandboxJob& job, const SandboxLimits& limits) c
     if (null_fd >= 0) ::dup2(null_fd, 0);
     ::dup2(pipe_fds[1], 1);
     ::dup2(pipe_fds[1], 2);
-    ::syscall(SYS_close_range, 3u, ~0u, 0u);
+    if (watch_start) {
+      // dup2 onto itself would keep O_CLOEXEC; clear it then.
+      if (start_fds[1] == kSandboxStartFd) {
+        ::fcntl(kSandboxStartFd, F_SETFD, 0);
+      } else {
+        ::dup2(start_fds[1], kSandboxStartFd);
+      }
+      ::syscall(SYS_close_range, unsigned(kSandboxStartFd) + 1u, ~0u, 0u);
+    } else {
+      ::syscall(SYS_close_range, 3u, ~0u, 0u);
+    }
     if (own_ipc_namespace) {
       if (::unshare(CLONE_NEWIPC) != 0) ::_exit(kSetupFailed);
       for (const IpcBound& bound : ipc_bounds) {
@@ -312,12 +334,31 @@ SandboxResult Sandbox::run(const SandboxJob& job, const SandboxLimits& limits) c
     ::_exit(kExecFailed);
   }
   ::close(pipe_fds[1]);
+  if (watch_start) ::close(start_fds[1]);
   result.launched = true;
   const int read_fd = pipe_fds[0];
   ::fcntl(read_fd, F_SETFL, O_NONBLOCK);
+  if (watch_start) ::fcntl(start_fds[0], F_SETFL, O_NONBLOCK);
 
   const auto deadline = start + std::chrono::duration<double>(limits.wall_seconds);
-  pollfd poll_fd{read_fd, POLLIN, 0};
+  const auto start_deadline = start + std::chrono::duration<double>(std::min(limits.start_seconds, limits.wall_seconds));
+  pollfd poll_fds[2] = {{read_fd, POLLIN, 0}, {watch_start ? start_fds[0] : -1, POLLIN, 0}};
+  pollfd& poll_fd = poll_fds[0];
+  // One byte (or more) on the start pipe is the start; its end of file without one (the program
+  // closed it, or is gone) only stops the watching: the start-up limit still applies.
+  auto check_start = [&]() {
+    if (poll_fds[1].fd < 0) return;
+    char byte = 0;
+    const ssize_t got = ::read(poll_fds[1].fd, &byte, 1);
+    if (got > 0) {
+      result.started = true;
+    } else if (got < 0 && (errno == EAGAIN || errno == EINTR)) {
+      return;
+    }
+    ::close(poll_fds[1].fd);
+    poll_fds[1].fd = -1;
+    if (result.started && job.on_started) job.on_started();
+  };
   char buffer[65536];
   auto drain = [&]() {
     for (;;) {
@@ -336,10 +377,18 @@ SandboxResult Sandbox::run(const SandboxJob& job, const SandboxLimits& limits) c
   int status = 0;
   rusage usage {};
   for (;;) {
-    ::poll(&poll_fd, 1, 20);
+    ::poll(poll_fds, 2, 20);
     if (poll_fd.fd >= 0) drain();
+    check_start();
     const pid_t done = ::wait4(pid, &status, WNOHANG, &usage);
     if (done == pid) break;
+    if (watch_start && !result.started && std::chrono::steady_clock::now() >= start_deadline) {
+      result.start_timed_out = true;
+      ::kill(-pid, SIGKILL);
+      ::kill(pid, SIGKILL);
+      ::wait4(pid, &status, 0, &usage);
+      break;
+    }
     if (std::chrono::steady_clock::now() >= deadline) {
       result.timed_out = true;
       ::kill(-pid, SIGKILL);
@@ -355,8 +404,10 @@ SandboxResult Sandbox::run(const SandboxJob& job, const SandboxLimits& limits) c
   kill_leftovers();
   if (poll_fd.fd >= 0) drain();
   ::close(read_fd);
+  check_start();  // a byte written just before the end still counts
+  if (poll_fds[1].fd >= 0) ::close(poll_fds[1].fd);
 
-  if (!result.timed_out) {
+  if (!result.timed_out && !result.start_timed_out) {
     if (WIFEXITED(status)) {
       result.exited = true;
       result.exit_code = WEXITSTATUS(status);

@@ -18,6 +18,7 @@
 #include <sys/types.h>
 
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <memory>
 #include <string>
@@ -36,7 +37,15 @@ struct SandboxLimits {
   int processes = 64;                            // RLIMIT_NPROC (binds only for a non-root user)
   int open_files = 256;                          // RLIMIT_NOFILE
   std::size_t log_bytes = 16 * 1024;             // of stdout+stderr kept
+  // > 0: the program gets a pipe as file descriptor kSandboxStartFd and must write a byte to it
+  // within this many seconds (of wall clock), or it is killed (SandboxResult::start_timed_out).
+  // A runner writes it in main(): code that spins before main (a static initializer) is cut
+  // here, long before the test's own limits.
+  double start_seconds = 0.0;
 };
+
+// The descriptor of the start pipe (SandboxLimits::start_seconds) in the program.
+inline constexpr int kSandboxStartFd = 3;
 
 // A host path the program may see, at the same path inside the sandbox.
 struct SandboxMount {
@@ -50,6 +59,8 @@ struct SandboxJob {
   std::string working_directory;
   std::map<std::string, std::string> environment;  // the program's whole environment
   std::string scratch_path;  // bubblewrap: a private tmpfs here (limits.scratch_bytes); others: nothing
+  // Optional: called (in the thread of run()) when the program reports its start.
+  std::function<void()> on_started;
 };
 
 struct SandboxResult {
@@ -59,6 +70,8 @@ struct SandboxResult {
   int exit_code = -1;
   int signal = 0;
   bool timed_out = false;
+  bool started = false;          // it wrote to the start pipe (only with limits.start_seconds > 0)
+  bool start_timed_out = false;  // killed because it did not, within limits.start_seconds
   double wall_seconds = 0.0;
   double cpu_seconds = 0.0;
   std::string log;                  // the first limits.log_bytes of stdout+stderr

@@ -415,7 +415,7 @@ SubmissionBuild build_submission(const RunnerKit& kit, const SubmissionContents&
     files.insert(lab.callable.begin(), lab.callable.end());
     KitSymbols symbols;
     for (const bool callable : {true, false}) {
-      SandboxJob job{{nm, "-P"}, {{kit.binary_dir, false}}, {}, {}, {}};
+      SandboxJob job{{nm, "-P"}, {{kit.binary_dir, false}}, {}, {}, {}, {}};
       for (const std::string& file : files) {
         if (is_callable(lab, file) == callable) job.argv.push_back(file);
       }

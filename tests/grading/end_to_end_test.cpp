@@ -253,6 +253,43 @@ TEST(GradeSubmission, AGlobalConstructorThatExitsCostsTheLab) {
   expect_only_lost(graded, {kSphere, kInterpolate, kWrap, kNearest, kBilinear, kImage});
 }
 
+// A global constructor that spins: the first run of the runner is cut at the start-up limit and
+// every test of the lab fails with that reason; the runner is started once, not once per test
+// (each start would wait for its own time limit). The progress lines count the starts.
+TEST(GradeSubmission, ARunnerThatNeverStartsIsStartedOnceAndFailsEveryTest) {
+  const fs::path out = submissions() / "results" / "hostile_static_spin";
+  const ProcessRun judged = run(std::string(TEXEL_SELFTEST_JUDGE) + " grade --submission " +
+                                (submissions() / "submissions" / "hostile_static_spin").string() + " --out " +
+                                (out / "results.json").string() + " --rubric " TEXEL_SELFTEST_RUBRIC +
+                                " --jobs 2 --timeout 30 --cpu 20 --start-timeout 2");
+  ASSERT_EQ(judged.status, 0) << judged.output;
+  const nlohmann::json results = nlohmann::json::parse(read_text(out / "results.json"));
+  ASSERT_EQ(results.at("tests").size(), 6u);
+  for (const auto& test : results.at("tests")) {
+    EXPECT_EQ(test.at("score").get<double>(), 0.0) << test.at("name");
+    EXPECT_NE(test.at("output").get<std::string>().find("the runner did not start within 2 s: a static initializer or "
+                                                         "global constructor may spin"),
+              std::string::npos)
+        << test.at("name") << ": " << test.at("output");
+  }
+  std::size_t starts = 0, skipped = 0;
+  std::istringstream lines(judged.output);
+  for (std::string line; std::getline(lines, line);) {
+    if (line.rfind("texel grade: ran ", 0) == 0) ++starts;
+    if (line.rfind("texel grade: not run: ", 0) == 0) ++skipped;
+  }
+  EXPECT_EQ(starts, 1u) << judged.output;
+  EXPECT_EQ(skipped, 5u) << judged.output;
+  EXPECT_NE(read_text(out / "report.md").find("did not start within 2 s"), std::string::npos);
+}
+
+// A correct submission's runner reports its start well within a short start-up limit.
+TEST(GradeSubmission, ARunnerThatStartsRunsEveryTest) {
+  const Graded graded = grade("reference", " --start-timeout 2");
+  EXPECT_EQ(graded.status, 0) << graded.log;
+  expect_only_lost(graded, {});
+}
+
 TEST(GradeSubmission, AForgedProtocolFileGainsNothing) {
   const Graded graded = grade("hostile_forged_protocol");
   expect_only_lost(graded, {kNearest});

@@ -98,6 +98,50 @@ TEST(Sandbox, DescribesWhatIsInForce) {
   EXPECT_NE(Sandbox::create("none", 0).description(SandboxLimits{}).find("no isolation"), std::string::npos);
 }
 
+// The start pipe (SandboxLimits::start_seconds) at every level: a program that writes to it has
+// started (and the callback says so once); one that does not is stopped at the start-up limit,
+// not at the wall clock; without a start-up limit no descriptor 3 is passed.
+void expect_start_pipe_works(const Sandbox& sandbox) {
+  SandboxLimits limits = quick_limits();
+  limits.wall_seconds = 60.0;
+  limits.start_seconds = 30.0;
+  SandboxJob job = shell("printf S >&3 && echo wrote");
+  int calls = 0;
+  job.on_started = [&calls] { ++calls; };
+  SandboxResult result = sandbox.run(job, limits);
+  EXPECT_TRUE(result.succeeded()) << result.log;
+  EXPECT_TRUE(result.started);
+  EXPECT_FALSE(result.start_timed_out);
+  EXPECT_EQ(result.log, "wrote\n");
+  EXPECT_EQ(calls, 1);
+
+  limits.start_seconds = 0.5;
+  job = shell("sleep 50");
+  calls = 0;
+  job.on_started = [&calls] { ++calls; };
+  result = sandbox.run(job, limits);
+  EXPECT_TRUE(result.start_timed_out);
+  EXPECT_FALSE(result.timed_out);
+  EXPECT_FALSE(result.started);
+  EXPECT_FALSE(result.exited);
+  EXPECT_EQ(calls, 0);
+  EXPECT_NE(result.describe(limits).find("did not start within 0.5 s"), std::string::npos) << result.describe(limits);
+
+  // Closing the pipe without writing is no start.
+  result = sandbox.run(shell("exec 3>&-; sleep 50"), limits);
+  EXPECT_TRUE(result.start_timed_out);
+  EXPECT_FALSE(result.started);
+
+  limits.start_seconds = 0.0;
+  result = sandbox.run(shell("test -e /proc/self/fd/3 && echo open || echo closed"), limits);
+  EXPECT_EQ(result.log, "closed\n");
+  EXPECT_FALSE(result.started);
+}
+
+TEST(Sandbox, TheStartPipeWithoutIsolation) { expect_start_pipe_works(Sandbox::create("none", 0)); }
+
+TEST(Sandbox, TheStartPipeAtTheLimitsLevel) { expect_start_pipe_works(Sandbox::create("limits", 49)); }
+
 // What bubblewrap must guarantee; skipped (with the reason) where it cannot run.
 class Bubblewrap : public ::testing::Test {
  protected:
@@ -110,6 +154,8 @@ class Bubblewrap : public ::testing::Test {
   }
   Sandbox sandbox_ = Sandbox::create("none", 0);
 };
+
+TEST_F(Bubblewrap, PassesTheStartPipe) { expect_start_pipe_works(sandbox_); }
 
 TEST_F(Bubblewrap, HasNoNetwork) {
   // Only the loopback device exists in a fresh network namespace, and it is down.
