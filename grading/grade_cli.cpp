@@ -278,6 +278,7 @@ int grade_batch(const GradeOptions& options) {
   std::vector<std::map<std::string, double>> scores(entries.size());
   std::vector<double> totals(entries.size(), 0.0);
   std::vector<double> maxima(entries.size(), 0.0);
+  std::vector<Subtotal> visible(entries.size());  // visibility "visible" only (reports.hpp)
   std::vector<bool> readable(entries.size(), false);
   for (std::size_t k = 0; k < entries.size(); ++k) {
     std::ifstream in(fs::path(options.out) / entries[k].name / "results.json");
@@ -291,6 +292,10 @@ int grade_batch(const GradeOptions& options) {
         if (std::find(columns.begin(), columns.end(), id) == columns.end()) columns.push_back(id);
         scores[k][id] = test.at("score").get<double>();
         maxima[k] += test.at("max_score").get<double>();
+        if (test.value("visibility", std::string()) == "visible") {
+          visible[k].score += test.at("score").get<double>();
+          visible[k].max_score += test.at("max_score").get<double>();
+        }
       }
       totals[k] = document.at("score").get<double>();
       readable[k] = true;
@@ -298,7 +303,7 @@ int grade_batch(const GradeOptions& options) {
     }
   }
   std::ofstream csv(fs::path(options.out) / "summary.csv", std::ios::trunc);
-  csv << "submission,score,max_score,status";
+  csv << "submission,score,max_score,status,visible_score,visible_max_score";
   for (const std::string& column : columns) csv << "," << column;
   csv << "\n";
   bool all_ok = true;
@@ -308,7 +313,8 @@ int grade_batch(const GradeOptions& options) {
                                : entries[k].exit_status == kGradedWithInternalErrors ? "grader error"
                                                                                      : "judge failed";
     all_ok = all_ok && status == "graded";
-    csv << csv_field(entries[k].name) << "," << totals[k] << "," << maxima[k] << "," << status;
+    csv << csv_field(entries[k].name) << "," << totals[k] << "," << maxima[k] << "," << status << "," << visible[k].score
+        << "," << visible[k].max_score;
     for (const std::string& column : columns) {
       const auto it = scores[k].find(column);
       csv << ",";

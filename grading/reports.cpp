@@ -37,6 +37,16 @@ constexpr std::size_t kMaxTestOutputBytes = 32 * 1024;
 
 }  // namespace
 
+Subtotal visible_subtotal(const SubmissionResult& result) {
+  Subtotal subtotal;
+  for (const TestResult& test : result.tests) {
+    if (test.visibility != "visible") continue;
+    subtotal.score += test.score;
+    subtotal.max_score += test.max_score;
+  }
+  return subtotal;
+}
+
 std::string gradescope_json(const SubmissionResult& result) {
   nlohmann::json document;
   document["score"] = result.score;
@@ -80,6 +90,9 @@ std::string write_markdown_report(const SubmissionResult& result, const std::str
   std::ostringstream out;
   out << "# Grading report: " << code_span(result.name) << "\n\n";
   out << "**Score: " << points(result.score) << " / " << points(result.max_score) << "**\n\n";
+  const Subtotal visible = visible_subtotal(result);
+  out << "Visible tests only (visibility `visible`, what students see before the due date): " << points(visible.score)
+      << " / " << points(visible.max_score) << "\n\n";
   out << "| step | test | points | status |\n|---|---|---|---|\n";
   for (const TestResult& test : result.tests) {
     out << "| " << test.step << " | " << test.title << " (`" << test.id << "`) | " << points(test.score) << " / "

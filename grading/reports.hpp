@@ -8,6 +8,14 @@
 
 namespace texel::grading {
 
+// Points on the tests students see before the due date (visibility "visible"), for instructors
+// who compare them with the whole score (report.md, summary.csv).
+struct Subtotal {
+  double score = 0.0;
+  double max_score = 0.0;
+};
+Subtotal visible_subtotal(const SubmissionResult& result);
+
 // Gradescope's format: score, execution_time, output, output_format "md", tests[] with name,
 // number (the step), score, max_score, status passed/failed, visibility, output, output_format.
 std::string gradescope_json(const SubmissionResult& result);

@@ -17,7 +17,7 @@ target_compile_definitions(texel_selftest_hidden_graded_objects PRIVATE TEXEL_GR
 
 # Unit tests, with every lab's bodies (like lab_grader).
 add_executable(grading_unit_tests protocol_test.cpp judging_test.cpp sandbox_test.cpp judges_robustness_test.cpp
-               submission_build_test.cpp report_text_test.cpp symbol_check_test.cpp
+               submission_build_test.cpp report_text_test.cpp reports_test.cpp symbol_check_test.cpp
                $<TARGET_OBJECTS:texel_selftest_graded_objects> $<TARGET_OBJECTS:texel_selftest_hidden_graded_objects>
                $<TARGET_OBJECTS:texel_graded_tests_objects>)
 target_link_libraries(grading_unit_tests PRIVATE texel_grading_tools texel_grading GTest::gtest_main)

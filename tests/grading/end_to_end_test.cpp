@@ -495,20 +495,28 @@ TEST(GradeBatch, TenRunsGiveIdenticalScores) {
   std::istringstream lines(summaries[0]);
   std::string header, line;
   std::getline(lines, header);
-  EXPECT_EQ(header.rfind("submission,score,max_score,status,", 0), 0u) << header;
-  std::map<std::string, std::string> totals;
+  EXPECT_EQ(header.rfind("submission,score,max_score,status,visible_score,visible_max_score,", 0), 0u) << header;
+  std::map<std::string, std::string> totals, visible;
   while (std::getline(lines, line)) {
     std::istringstream fields(line);
-    std::string name, score;
-    std::getline(fields, name, ',');
-    std::getline(fields, score, ',');
+    std::string name, score, max_score, status, visible_score, visible_max;
+    for (std::string* field : {&name, &score, &max_score, &status, &visible_score, &visible_max}) {
+      std::getline(fields, *field, ',');
+    }
     totals[name] = score;
+    visible[name] = visible_score + " / " + visible_max;
   }
   EXPECT_EQ(totals.size(), names.size());
   EXPECT_EQ(totals["reference"], "12");
   EXPECT_EQ(totals["stub"], "0");
   EXPECT_EQ(totals["planted_v_flipped"], "10");
   EXPECT_EQ(totals["hostile_crash"], "10");
+  // The visible tests of the self-test rubric: all but lookup_bilinear (after_due_date, 2
+  // points), 10 points; the planted mistake and the crash each cost sphere_uv's 2 of them.
+  EXPECT_EQ(visible["reference"], "10 / 10");
+  EXPECT_EQ(visible["stub"], "0 / 10");
+  EXPECT_EQ(visible["planted_v_flipped"], "8 / 10");
+  EXPECT_EQ(visible["hostile_crash"], "8 / 10");
 }
 
 TEST(GradeReport, HasTheDifferenceImagesOfFailedTests) {
@@ -526,6 +534,10 @@ TEST(GradeReport, HasTheDifferenceImagesOfFailedTests) {
   const fs::path report = submissions() / "results" / "planted_bilinear";
   const std::string markdown = read_text(report / "report.md");
   EXPECT_NE(markdown.find("images/uv_mapping.selftest.lookup_image.difference.png"), std::string::npos);
+  // 12 - 4 points in all; of the 10 visible ones only lookup_image's 2 are lost (lookup_bilinear
+  // is after_due_date).
+  EXPECT_NE(markdown.find("**Score: 8 / 12**"), std::string::npos) << markdown.substr(0, 600);
+  EXPECT_NE(markdown.find("what students see before the due date): 8 / 10"), std::string::npos) << markdown.substr(0, 600);
   EXPECT_TRUE(fs::exists(report / "images" / "uv_mapping.selftest.lookup_image.difference.png"));
   EXPECT_TRUE(fs::exists(report / "images" / "uv_mapping.selftest.lookup_image.student.png"));
 }
