@@ -40,6 +40,57 @@ std::string trapped_function(const std::string& log) {
   return std::regex_search(log, match, pattern) ? match[1].str() : std::string();
 }
 
+// The first UndefinedBehaviorSanitizer report of a runner's output ("FILE:LINE:COLUMN: runtime
+// error: WHAT"), and a hint for its kind.
+struct UndefinedBehaviourReport {
+  std::string file;
+  std::string line;
+  std::string what;
+};
+
+std::optional<UndefinedBehaviourReport> find_undefined_behaviour(const std::string& log) {
+  static const std::regex pattern("([^\\s:]+):([0-9]+):[0-9]+: runtime error: ([^\\n]*)");
+  std::smatch match;
+  if (!std::regex_search(log, match, pattern)) return std::nullopt;
+  std::string file = match[1].str();
+  if (file.rfind("./", 0) == 0) file = file.substr(2);
+  return UndefinedBehaviourReport{file, match[2].str(), match[3].str()};
+}
+
+std::string undefined_behaviour_hint(const std::string& what) {
+  if (what.find("outside the range of representable values") != std::string::npos) {
+    return "Converting a floating-point value to an integer type that cannot hold it (`int(1e30f)`, `int(NAN)`) is "
+           "undefined: clamp or check the value while it is still a float, then convert.";
+  }
+  if (what.find("signed integer overflow") != std::string::npos) {
+    return "A signed integer result that does not fit its type (`INT_MAX + 1`) is undefined (it does not wrap): "
+           "compute in a wider type, or check the operands first.";
+  }
+  if (what.find("shift") != std::string::npos) {
+    return "Shifting by a negative amount or by the width of the type or more, or shifting a negative value left, is "
+           "undefined.";
+  }
+  if (what.find("out of bounds") != std::string::npos) {
+    return "Indexing an array outside its bounds is undefined (it reads or writes other memory).";
+  }
+  return "";
+}
+
+std::string undefined_behaviour_text(const std::string& log) {
+  const std::optional<UndefinedBehaviourReport> report = find_undefined_behaviour(log);
+  const std::string where =
+      report ? " at " + code_span(report->file + ":" + report->line, 300) + " (" + code_span(report->what, 500) + ")"
+             : std::string(" (the report itself is not in the part of the output that was kept)");
+  const std::string hint = report ? undefined_behaviour_hint(report->what) : std::string();
+  return "your code has **undefined behaviour**" + where +
+         ", found by UndefinedBehaviorSanitizer, with which the grader compiles your files. Undefined behaviour is an "
+         "operation the C++ standard gives no meaning: the compiler may assume it never happens, so the code can seem "
+         "right on one machine and give other results, or crash, on another or with other optimizations. A step "
+         "that relies on it earns no points, even where its results looked right." +
+         (hint.empty() ? std::string() : " " + hint) +
+         " Fix that line (the `debug` preset has the same checks: build it and run the test to see the report).";
+}
+
 struct PlannedTest {
   const RubricEntry* entry = nullptr;
   std::string lab;
@@ -167,6 +218,10 @@ StudentSide student_side_from_run(const SandboxResult& run, const std::string& o
     side.log.clear();
     return side;
   }
+  if (run.exited && run.exit_code == kRunnerUndefinedBehaviour) {
+    side.failure = undefined_behaviour_text(run.log);
+    return side;
+  }
   if (run.exited && run.exit_code == kRunnerWroteReport) {
     try {
       const RunnerReport report = read_report_file(outputs_path);
@@ -290,6 +345,7 @@ std::vector<TestResult> run_and_judge(
                          {"HOME", scratch},
                          {"TMPDIR", scratch},
                          {"LANG", "C"},
+                         {"UBSAN_OPTIONS", kRunnerUbsanOptions},
                          {"OMP_NUM_THREADS", std::to_string(std::max(context.omp_threads, 1))}};
       if (probe) job.on_started = [&starts, runner_name] { starts.started(runner_name); };
       test.run = sandbox.run(job, test.limits);

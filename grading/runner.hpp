@@ -26,6 +26,11 @@ inline constexpr int kRunnerWroteReport = 83;
 inline constexpr int kRunnerBadRequest = 64;
 inline constexpr int kRunnerUnknownTest = 65;
 inline constexpr int kRunnerCannotWrite = 66;
+// A submission's files are compiled with UndefinedBehaviorSanitizer checks (submission_build.hpp);
+// with these options (UBSAN_OPTIONS of every runner) its first report ends the runner with this
+// exit code, and the judge turns the report into the test's failure.
+inline constexpr int kRunnerUndefinedBehaviour = 86;
+inline constexpr const char* kRunnerUbsanOptions = "halt_on_error=1:print_stacktrace=0:print_summary=0:exitcode=86";
 
 // Reads the request, runs produce() with the student bodies and writes the report to
 // `output_path`. Returns the exit code.

@@ -199,6 +199,17 @@ void copy_executable(const fs::path& from, const fs::path& to) {
 
 }  // namespace
 
+const std::vector<std::string>& student_sanitizer_compile_flags() {
+  static const std::vector<std::string> flags{"-fsanitize=float-cast-overflow,signed-integer-overflow,shift,bounds",
+                                              "-fno-sanitize-recover=float-cast-overflow,signed-integer-overflow,shift,bounds"};
+  return flags;
+}
+
+const std::vector<std::string>& student_sanitizer_link_flags() {
+  static const std::vector<std::string> flags{"-fsanitize=float-cast-overflow,signed-integer-overflow,shift,bounds"};
+  return flags;
+}
+
 std::size_t copy_pristine_tree(const std::string& source_dir, const std::vector<std::string>& folders,
                                const std::string& destination) {
   std::size_t copied = 0;
@@ -243,7 +254,7 @@ std::size_t copy_pristine_tree(const std::string& source_dir, const std::vector<
 
 RunnerCacheInputs runner_cache_inputs(const RunnerKit& kit, const KitLab& lab, const std::string& tree) {
   CacheManifest manifest;
-  manifest.field("texel runner cache 2");
+  manifest.field("texel runner cache 3");
   manifest.field(lab.name);
   manifest.field(sha256_hex(read_file_bytes(kit.path)));
   manifest.field(kit.compiler);
@@ -252,6 +263,10 @@ RunnerCacheInputs runner_cache_inputs(const RunnerKit& kit, const KitLab& lab, c
   for (const std::string& flag : kit.compile_flags) manifest.field(flag);
   manifest.number(kit.link_flags.size());
   for (const std::string& flag : kit.link_flags) manifest.field(flag);
+  for (const auto* flags : {&student_sanitizer_compile_flags(), &student_sanitizer_link_flags()}) {
+    manifest.number(flags->size());
+    for (const std::string& flag : *flags) manifest.field(flag);
+  }
   manifest.number(lab.objects.size());
   for (const std::string& object : lab.objects) add_file_stamp(manifest, object);
   manifest.number(lab.hidden_objects.size());
@@ -539,10 +554,14 @@ SubmissionBuild build_submission(const RunnerKit& kit, const SubmissionContents&
       for (const std::string& flag : kit.compile_flags) {
         if (flag != "-Werror") job.argv.push_back(flag);
       }
-      job.argv.insert(job.argv.end(), {"-fdiagnostics-color=never", "-fmax-errors=20", "-I" + tree.string(), "-c",
-                                       task.source, "-o", task.object});
+      const auto& sanitizers = student_sanitizer_compile_flags();
+      job.argv.insert(job.argv.end(), sanitizers.begin(), sanitizers.end());
+      // From inside the tree, with paths relative to it: the compiler's messages and the
+      // sanitizer's reports then name `labs/NN_name/student/FILE`, not the workspace.
+      job.argv.insert(job.argv.end(), {"-fdiagnostics-color=never", "-fmax-errors=20", "-I.", "-c",
+                                       fs::relative(task.source, tree).generic_string(), "-o", task.object});
       job.mounts = {{tree.string(), false}, {fs::path(task.object).parent_path().string(), true}};
-      job.working_directory = fs::path(task.object).parent_path().string();
+      job.working_directory = tree.string();
       job.environment = build_environment();
       SandboxLimits run_limits = limits.compile;
       if (!budget.limits_for_run(run_limits)) {
@@ -631,6 +650,7 @@ SubmissionBuild build_submission(const RunnerKit& kit, const SubmissionContents&
       SandboxJob job;
       job.argv.push_back(kit.compiler);
       job.argv.insert(job.argv.end(), kit.link_flags.begin(), kit.link_flags.end());
+      job.argv.insert(job.argv.end(), student_sanitizer_link_flags().begin(), student_sanitizer_link_flags().end());
       job.argv.insert(job.argv.end(), kit_objects.begin(), kit_objects.end());
       job.argv.push_back("-Wl,--whole-archive");
       for (const std::string& library : lab.libraries) {

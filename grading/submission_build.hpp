@@ -57,6 +57,14 @@ struct SubmissionBuild {
   const LabBuild* find(const std::string& lab) const;
 };
 
+// The UndefinedBehaviorSanitizer checks a submission's files are compiled with, each ending the
+// program at its first report (`FILE:LINE:COLUMN: runtime error: ...`): a float converted to an
+// integer type that cannot hold it, signed integer overflow, bad shifts, indices outside an
+// array's bounds. The runners are linked with the same -fsanitize (GCC's libubsan); the kit's
+// own objects are not instrumented.
+const std::vector<std::string>& student_sanitizer_compile_flags();
+const std::vector<std::string>& student_sanitizer_link_flags();
+
 struct BuildLimits {
   SandboxLimits compile;  // per compiler run
   SandboxLimits link;

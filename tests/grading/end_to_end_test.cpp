@@ -290,6 +290,30 @@ TEST(GradeSubmission, ARunnerThatStartsRunsEveryTest) {
   expect_only_lost(graded, {});
 }
 
+// Undefined behaviour in a step (int(1e30f), which gives a usable value on x86) is found by
+// UndefinedBehaviorSanitizer: that step's test fails naming the file and line, with a hint.
+TEST(GradeSubmission, UndefinedBehaviourFailsItsStepNamingTheLine) {
+  const std::string file = "labs/01_uv_mapping/student/uv_mapping.cpp";
+  std::istringstream source(read_text(submissions() / "submissions" / "hostile_undefined_behaviour" / file));
+  int line_number = 0, conversion_line = 0;
+  for (std::string line; std::getline(source, line);) {
+    ++line_number;
+    if (line.find("int(huge)") != std::string::npos) conversion_line = line_number;
+  }
+  ASSERT_GT(conversion_line, 0);
+  const Graded graded = grade("hostile_undefined_behaviour");
+  EXPECT_EQ(graded.status, 0) << graded.log;
+  expect_only_lost(graded, {kWrap});
+  const std::string& why = graded.why.at(kWrap);
+  EXPECT_NE(why.find("**L01.3**: your code has **undefined behaviour** at `" + file + ":" +
+                     std::to_string(conversion_line) + "`"),
+            std::string::npos)
+      << why;
+  EXPECT_NE(why.find("outside the range of representable values of type 'int'"), std::string::npos) << why;
+  EXPECT_NE(why.find("Undefined behaviour is an operation the C++ standard gives no meaning"), std::string::npos) << why;
+  EXPECT_NE(why.find("clamp or check the value while it is still a float"), std::string::npos) << why;
+}
+
 TEST(GradeSubmission, AForgedProtocolFileGainsNothing) {
   const Graded graded = grade("hostile_forged_protocol");
   expect_only_lost(graded, {kNearest});
