@@ -3,12 +3,15 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <csignal>
 #include <limits>
 #include <stdexcept>
 
+#include "grading/grade_submission.hpp"
 #include "grading/judging.hpp"
 #include "grading/rubric.hpp"
 #include "grading/run_local.hpp"
+#include "grading/runner.hpp"
 #include "texel_build_paths.hpp"  // this build tree's paths (cmake/build_paths.cmake)
 
 namespace texel::grading {
@@ -117,6 +120,56 @@ TEST(JudgeStudentSide, AThrowingJudgeIsAGraderError) {
   const TestResult result = judge_student_side(indexing_test(1.0, true, true), TestSettings{}, produced({1.0, 2.0}));
   EXPECT_FALSE(result.passed);
   EXPECT_TRUE(result.internal_error);
+}
+
+// How a runner's end becomes the reason a test failed (student_side_from_run): UBSan's report
+// (exit code kRunnerUndefinedBehaviour) and the start-up limit.
+SandboxResult ended(int exit_code, const std::string& log) {
+  SandboxResult run;
+  run.launched = true;
+  run.exited = true;
+  run.exit_code = exit_code;
+  run.log = log;
+  run.log_bytes_total = log.size();
+  return run;
+}
+
+TEST(StudentSideFromRun, UndefinedBehaviourNamesTheFileLineAndKind) {
+  const std::string report =
+      "some output\n./labs/01_uv_mapping/student/extra.hpp:12:9: runtime error: signed integer overflow: "
+      "2147483647 + 1 cannot be represented in type 'int'\nlabs/x.cpp:3:1: runtime error: a second one\n";
+  const StudentSide side = student_side_from_run(ended(kRunnerUndefinedBehaviour, report), "", SandboxLimits{});
+  EXPECT_FALSE(side.produced);
+  EXPECT_NE(side.failure.find("**undefined behaviour** at `labs/01_uv_mapping/student/extra.hpp:12` (`signed integer "
+                              "overflow: 2147483647 + 1 cannot be represented in type 'int'`)"),
+            std::string::npos)
+      << side.failure;
+  EXPECT_NE(side.failure.find("compute in a wider type"), std::string::npos) << side.failure;
+  EXPECT_EQ(side.failure.find("a second one"), std::string::npos) << side.failure;
+
+  // The report cut from the kept output, and the same text without UBSan's exit code.
+  const StudentSide cut = student_side_from_run(ended(kRunnerUndefinedBehaviour, "flood"), "", SandboxLimits{});
+  EXPECT_NE(cut.failure.find("**undefined behaviour** (the report itself is not in the part of the output"),
+            std::string::npos)
+      << cut.failure;
+  const StudentSide printed = student_side_from_run(ended(3, report), "", SandboxLimits{});
+  EXPECT_EQ(printed.failure.find("undefined behaviour"), std::string::npos) << printed.failure;
+  EXPECT_NE(printed.failure.find("exit code 3"), std::string::npos) << printed.failure;
+}
+
+TEST(StudentSideFromRun, ARunnerStoppedBeforeMainDidNotStart) {
+  SandboxLimits limits;
+  limits.start_seconds = 4.0;
+  SandboxResult run;
+  run.launched = true;
+  run.start_timed_out = true;
+  EXPECT_NE(student_side_from_run(run, "", limits).failure.find("the runner did not start within 4 s"), std::string::npos);
+  // The CPU limit before the start is the same finding; after it, a time limit of the test.
+  run.start_timed_out = false;
+  run.signal = SIGXCPU;
+  EXPECT_NE(student_side_from_run(run, "", limits).failure.find("did not start within 4 s"), std::string::npos);
+  run.started = true;
+  EXPECT_NE(student_side_from_run(run, "", limits).failure.find("CPU time limit"), std::string::npos);
 }
 
 TEST(SelfTests, ReferenceScoresFullAndStubsNothingInProcess) {
