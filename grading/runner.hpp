@@ -26,14 +26,24 @@ inline constexpr int kRunnerWroteReport = 83;
 inline constexpr int kRunnerBadRequest = 64;
 inline constexpr int kRunnerUnknownTest = 65;
 inline constexpr int kRunnerCannotWrite = 66;
+// A submission's files are compiled with UndefinedBehaviorSanitizer checks (submission_build.hpp);
+// with these options (UBSAN_OPTIONS of every runner) its first report ends the runner with this
+// exit code, and the judge turns the report into the test's failure.
+inline constexpr int kRunnerUndefinedBehaviour = 86;
+inline constexpr const char* kRunnerUbsanOptions = "halt_on_error=1:print_stacktrace=0:print_summary=0:exitcode=86";
 
 // Reads the request, runs produce() with the student bodies and writes the report to
 // `output_path`. Returns the exit code.
 int run_runner(const std::string& request_path, const std::string& output_path);
 
-// main() of a runner executable: `RUNNER --request FILE --out FILE`. Ends the process itself
-// (std::_Exit after flushing), so no student static destructor or atexit handler runs after
-// the report was written.
+// main() of a runner executable: `RUNNER --request FILE --out FILE [--started-fd N]`. Ends the
+// process itself (std::_Exit after flushing), so no student static destructor or atexit handler
+// runs after the report was written.
 int runner_main(int argc, char** argv);
+
+// Tells the judge that this process reached main(), by writing a byte to descriptor `fd` (the
+// sandbox's start pipe, kSandboxStartFd) and closing it. Every static initializer, the
+// student's included, has run by then; one that never ends is cut at the start-up limit.
+void report_started(int fd);
 
 }  // namespace texel::grading

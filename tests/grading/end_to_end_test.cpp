@@ -253,6 +253,67 @@ TEST(GradeSubmission, AGlobalConstructorThatExitsCostsTheLab) {
   expect_only_lost(graded, {kSphere, kInterpolate, kWrap, kNearest, kBilinear, kImage});
 }
 
+// A global constructor that spins: the first run of the runner is cut at the start-up limit and
+// every test of the lab fails with that reason; the runner is started once, not once per test
+// (each start would wait for its own time limit). The progress lines count the starts.
+TEST(GradeSubmission, ARunnerThatNeverStartsIsStartedOnceAndFailsEveryTest) {
+  const fs::path out = submissions() / "results" / "hostile_static_spin";
+  const ProcessRun judged = run(std::string(TEXEL_SELFTEST_JUDGE) + " grade --submission " +
+                                (submissions() / "submissions" / "hostile_static_spin").string() + " --out " +
+                                (out / "results.json").string() + " --rubric " TEXEL_SELFTEST_RUBRIC +
+                                " --jobs 2 --timeout 30 --cpu 20 --start-timeout 2");
+  ASSERT_EQ(judged.status, 0) << judged.output;
+  const nlohmann::json results = nlohmann::json::parse(read_text(out / "results.json"));
+  ASSERT_EQ(results.at("tests").size(), 6u);
+  for (const auto& test : results.at("tests")) {
+    EXPECT_EQ(test.at("score").get<double>(), 0.0) << test.at("name");
+    EXPECT_NE(test.at("output").get<std::string>().find("the runner did not start within 2 s: a static initializer or "
+                                                         "global constructor may spin"),
+              std::string::npos)
+        << test.at("name") << ": " << test.at("output");
+  }
+  std::size_t starts = 0, skipped = 0;
+  std::istringstream lines(judged.output);
+  for (std::string line; std::getline(lines, line);) {
+    if (line.rfind("texel grade: ran ", 0) == 0) ++starts;
+    if (line.rfind("texel grade: not run: ", 0) == 0) ++skipped;
+  }
+  EXPECT_EQ(starts, 1u) << judged.output;
+  EXPECT_EQ(skipped, 5u) << judged.output;
+  EXPECT_NE(read_text(out / "report.md").find("did not start within 2 s"), std::string::npos);
+}
+
+// A correct submission's runner reports its start well within a short start-up limit.
+TEST(GradeSubmission, ARunnerThatStartsRunsEveryTest) {
+  const Graded graded = grade("reference", " --start-timeout 2");
+  EXPECT_EQ(graded.status, 0) << graded.log;
+  expect_only_lost(graded, {});
+}
+
+// Undefined behaviour in a step (int(1e30f), which gives a usable value on x86) is found by
+// UndefinedBehaviorSanitizer: that step's test fails naming the file and line, with a hint.
+TEST(GradeSubmission, UndefinedBehaviourFailsItsStepNamingTheLine) {
+  const std::string file = "labs/01_uv_mapping/student/uv_mapping.cpp";
+  std::istringstream source(read_text(submissions() / "submissions" / "hostile_undefined_behaviour" / file));
+  int line_number = 0, conversion_line = 0;
+  for (std::string line; std::getline(source, line);) {
+    ++line_number;
+    if (line.find("int(huge)") != std::string::npos) conversion_line = line_number;
+  }
+  ASSERT_GT(conversion_line, 0);
+  const Graded graded = grade("hostile_undefined_behaviour");
+  EXPECT_EQ(graded.status, 0) << graded.log;
+  expect_only_lost(graded, {kWrap});
+  const std::string& why = graded.why.at(kWrap);
+  EXPECT_NE(why.find("**L01.3**: your code has **undefined behaviour** at `" + file + ":" +
+                     std::to_string(conversion_line) + "`"),
+            std::string::npos)
+      << why;
+  EXPECT_NE(why.find("outside the range of representable values of type 'int'"), std::string::npos) << why;
+  EXPECT_NE(why.find("Undefined behaviour is an operation the C++ standard gives no meaning"), std::string::npos) << why;
+  EXPECT_NE(why.find("clamp or check the value while it is still a float"), std::string::npos) << why;
+}
+
 TEST(GradeSubmission, AForgedProtocolFileGainsNothing) {
   const Graded graded = grade("hostile_forged_protocol");
   expect_only_lost(graded, {kNearest});
@@ -458,20 +519,28 @@ TEST(GradeBatch, TenRunsGiveIdenticalScores) {
   std::istringstream lines(summaries[0]);
   std::string header, line;
   std::getline(lines, header);
-  EXPECT_EQ(header.rfind("submission,score,max_score,status,", 0), 0u) << header;
-  std::map<std::string, std::string> totals;
+  EXPECT_EQ(header.rfind("submission,score,max_score,status,visible_score,visible_max_score,", 0), 0u) << header;
+  std::map<std::string, std::string> totals, visible;
   while (std::getline(lines, line)) {
     std::istringstream fields(line);
-    std::string name, score;
-    std::getline(fields, name, ',');
-    std::getline(fields, score, ',');
+    std::string name, score, max_score, status, visible_score, visible_max;
+    for (std::string* field : {&name, &score, &max_score, &status, &visible_score, &visible_max}) {
+      std::getline(fields, *field, ',');
+    }
     totals[name] = score;
+    visible[name] = visible_score + " / " + visible_max;
   }
   EXPECT_EQ(totals.size(), names.size());
   EXPECT_EQ(totals["reference"], "12");
   EXPECT_EQ(totals["stub"], "0");
   EXPECT_EQ(totals["planted_v_flipped"], "10");
   EXPECT_EQ(totals["hostile_crash"], "10");
+  // The visible tests of the self-test rubric: all but lookup_bilinear (after_due_date, 2
+  // points), 10 points; the planted mistake and the crash each cost sphere_uv's 2 of them.
+  EXPECT_EQ(visible["reference"], "10 / 10");
+  EXPECT_EQ(visible["stub"], "0 / 10");
+  EXPECT_EQ(visible["planted_v_flipped"], "8 / 10");
+  EXPECT_EQ(visible["hostile_crash"], "8 / 10");
 }
 
 TEST(GradeReport, HasTheDifferenceImagesOfFailedTests) {
@@ -489,6 +558,10 @@ TEST(GradeReport, HasTheDifferenceImagesOfFailedTests) {
   const fs::path report = submissions() / "results" / "planted_bilinear";
   const std::string markdown = read_text(report / "report.md");
   EXPECT_NE(markdown.find("images/uv_mapping.selftest.lookup_image.difference.png"), std::string::npos);
+  // 12 - 4 points in all; of the 10 visible ones only lookup_image's 2 are lost (lookup_bilinear
+  // is after_due_date).
+  EXPECT_NE(markdown.find("**Score: 8 / 12**"), std::string::npos) << markdown.substr(0, 600);
+  EXPECT_NE(markdown.find("what students see before the due date): 8 / 10"), std::string::npos) << markdown.substr(0, 600);
   EXPECT_TRUE(fs::exists(report / "images" / "uv_mapping.selftest.lookup_image.difference.png"));
   EXPECT_TRUE(fs::exists(report / "images" / "uv_mapping.selftest.lookup_image.student.png"));
 }
