@@ -46,7 +46,7 @@ TEST(LabSteps, TheLaterChoiceWins) {
 
 TEST(LabSteps, UnknownStepsAreErrorsThatNameThem) {
   LabSelection selection;
-  for (const char* bad : {"L01.9=student", "L04.1=student", "l01.1=student"}) {
+  for (const char* bad : {"L01.9=student", "L04.6=student", "L99.1=student", "l01.1=student"}) {
     try {
       apply_lab_choice(selection, bad);
       ADD_FAILURE() << bad << " was accepted";
