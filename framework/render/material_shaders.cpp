@@ -70,12 +70,11 @@ vec4 BlinnPhongShader::shade(const Fragment& fragment, ShadingCounters& counters
   vec3 normal = safe_normalize(fragment.normal, vec3(0.0f, 0.0f, 1.0f));
   if (!fragment.front_facing) normal = -normal;
   if (material_.normal_texture.bound() && fragment.tangent != vec4(0.0f)) {
-    // Tangent-space normal maps store n * 0.5 + 0.5 in a data (linear) texture.
-    const vec3 mapped = vec3(sample(material_.normal_texture, fragment, counters)) * 2.0f - 1.0f;
-    const vec3 tangent = safe_normalize(vec3(fragment.tangent) - normal * glm::dot(normal, vec3(fragment.tangent)),
-                                        vec3(1.0f, 0.0f, 0.0f));
-    const vec3 bitangent = (fragment.tangent.w < 0.0f ? -1.0f : 1.0f) * glm::cross(normal, tangent);
-    normal = safe_normalize(mapped.x * tangent + mapped.y * bitangent + mapped.z * normal, normal);
+    // Tangent-space normal maps store n * 0.5 + 0.5 in a data (linear) texture; lab 04's
+    // decode_normal_map (L04.4) turns the texel into the shading normal, with the OpenGL (+Y)
+    // green convention.
+    const vec3 texel = vec3(sample(material_.normal_texture, fragment, counters));
+    normal = labs_.bump->decode_normal_map(texel, normal, fragment.tangent, bump::NormalMapOptions{});
   }
 
   const vec3 to_eye = safe_normalize(eye_ - fragment.position, normal);

@@ -68,6 +68,7 @@ SamplingLabs SamplingLabs::from(const LabSelection& selection) {
   SamplingLabs labs;
   labs.uv_mapping = &uv_mapping::functions(selection);
   labs.mipmap = &mipmap::functions(selection);
+  labs.bump = &bump::functions(selection);
   return labs;
 }
 

@@ -10,13 +10,17 @@
 #include "framework/texture/texture.hpp"
 #include "labs/01_uv_mapping/uv_mapping.hpp"
 #include "labs/03_mipmap/mipmap.hpp"
+#include "labs/04_bump/bump.hpp"
 
 namespace texel {
 
-// The lab bodies one sampling call uses; made once per draw from a LabSelection.
+// The lab bodies one sampling call uses; made once per draw from a LabSelection. `bump` is not
+// a sampling lab: the shaders that get these tables decode normal maps with it (lab 04's
+// decode_normal_map, framework/render/material_shaders.cpp).
 struct SamplingLabs {
   const uv_mapping::Functions* uv_mapping = &uv_mapping::functions(LabImpl::Reference);
   const mipmap::Functions* mipmap = &mipmap::functions(LabImpl::Reference);
+  const bump::Functions* bump = &bump::functions(LabImpl::Reference);
 
   static SamplingLabs from(const LabSelection& selection);
 };

@@ -24,6 +24,16 @@ if(TARGET texel)
              WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
     set_tests_properties(bump.scene_renders.${scene} PROPERTIES LABELS "bump;grading")
   endforeach()
+  # The hook site: the Blinn-Phong shader decodes normal maps with the selected L04.4. With the
+  # stub (--lab L04.4=student) the normal-mapped quad shows the placeholder checker, so the image
+  # differs from the reference's; the reference's image itself is pinned by
+  # cli.render_hashes_unchanged (the same bits as the shader's code before the lab existed).
+  set(hook_dir ${CMAKE_CURRENT_BINARY_DIR}/hook)
+  add_test(NAME bump.hook_site_calls_decode_normal_map
+           COMMAND sh -c "mkdir -p '${hook_dir}' && \"$0\" render labs/04_bump/scenes/normal_map_checker.json --width 64 --height 48 -o '${hook_dir}/reference.png' && \"$0\" render labs/04_bump/scenes/normal_map_checker.json --width 64 --height 48 --lab L04.4=student -o '${hook_dir}/stub.png' && ! cmp -s '${hook_dir}/reference.png' '${hook_dir}/stub.png'"
+                   $<TARGET_FILE:texel>
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(bump.hook_site_calls_decode_normal_map PROPERTIES LABELS "bump;grading")
 endif()
 
 # Each planted mistake (mistakes/<name>.cpp, a complete alternative student file) fails its
