@@ -57,7 +57,11 @@ double height_at(const TextureLevel& level, double u, double v) {
   const int j1 = j0 + 1 == level.height ? 0 : j0 + 1;
   const double r00 = level.at(i0, j0).r, r10 = level.at(i1, j0).r;
   const double r01 = level.at(i0, j1).r, r11 = level.at(i1, j1).r;
-  return (1.0 - a) * (1.0 - b) * r00 + a * (1.0 - b) * r10 + (1.0 - a) * b * r01 + a * b * r11;
+  // The contract's blend (1-a)(1-b) r00 + a(1-b) r10 + (1-a) b r01 + a b r11, as two lerps:
+  // equal texels give exactly their value, so a flat region has a gradient of exactly 0.
+  const double bottom = r00 + a * (r10 - r00);
+  const double top = r01 + a * (r11 - r01);
+  return bottom + b * (top - bottom);
 }
 
 vec3 safe_normalize(vec3 v, vec3 fallback) {
