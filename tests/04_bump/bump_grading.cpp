@@ -761,6 +761,91 @@ grading::GradedTest bumped_normal_test(std::string id, std::string title, BumpCa
   return test;
 }
 
+namespace {
+
+std::vector<BumpCase> sine_image_cases(const SineImage& image) {
+  std::vector<BumpCase> cases;
+  const double w = 2.0 * kPi * image.frequency;
+  for (int y = 0; y < image.height; ++y) {
+    for (int x = 0; x < image.width; ++x) {
+      const double u = (x + 0.5) / image.width, v = (y + 0.5) / image.height;
+      BumpCase c;
+      c.dp_du = x < image.width / 2 ? vec3(1, 0, 0) : vec3(-1, 0, 0);
+      c.gradient = vec2(float(image.amplitude * w * std::cos(w * u) * std::sin(w * v)),
+                        float(image.amplitude * w * std::sin(w * u) * std::cos(w * v)));
+      c.options.scale = image.k;
+      cases.push_back(c);
+    }
+  }
+  return cases;
+}
+
+// Lambert shading of unit normals (three numbers each) under a light 20 degrees above +x.
+Image shaded(const std::vector<double>& normals, int width, int height) {
+  Image out(width, height, vec4(0.0f, 0.0f, 0.0f, 1.0f));
+  const dvec3 light = unit(dvec3(std::cos(0.35), 0.0, std::sin(0.35)));
+  for (std::size_t i = 0; i < out.pixels.size() && 3 * i + 2 < normals.size(); ++i) {
+    const double d = normals[3 * i] * light.x + normals[3 * i + 1] * light.y + normals[3 * i + 2] * light.z;
+    const float g = std::isfinite(d) ? float(std::clamp(d, 0.0, 1.0)) : 1.0f;
+    // Image rows are top first; uv row 0 (v near 0) is the bottom.
+    const std::size_t x = i % std::size_t(width), y = i / std::size_t(width);
+    out.pixels[(std::size_t(height) - 1 - y) * std::size_t(width) + x] = vec4(g, g, g, 1.0f);
+  }
+  return out;
+}
+
+}  // namespace
+
+grading::GradedTest bumped_normal_image_test(std::string id, std::string title, SineImage image) {
+  grading::GradedTest test = make_test(std::move(id), "L04.2", std::move(title));
+  test.produce = [image](LabImpl impl, const grading::TestSettings&) {
+    const bump::Functions& functions = bump::functions(impl);
+    std::vector<double> out;
+    for (const BumpCase& c : sine_image_cases(image)) push(out, functions.bumped_normal(c.n, c.dp_du, c.dp_dv, c.gradient, c.options));
+    return numbers_output(std::move(out));
+  };
+  test.judge = [image](const grading::Outputs& student, const grading::Outputs&, const grading::TestSettings& settings) {
+    auto in = std::make_shared<std::vector<BumpCase>>(sine_image_cases(image));
+    StepJudge step;
+    step.marker = "L04.2", step.function = "bumped_normal";
+    step.hint = "on the plane, n' = normalize(-k h_u, -k h_v, 1); on the mirrored half (dp_du = -x) P_u x P_v points "
+                "down and must be flipped to n's side (labs/04_bump/bump_steps.def, L04.2).";
+    step.count = in->size(), step.width = 3;
+    step.expected = [in](std::size_t i) {
+      const BumpCase& c = (*in)[i];
+      const double k = c.options.scale, hu = c.gradient.x, hv = c.gradient.y;
+      return values(unit(c.dp_du.x > 0.0f ? dvec3(-k * hu, -k * hv, 1.0) : dvec3(k * hu, -k * hv, 1.0)));
+    };
+    step.tolerance = [](std::size_t) { return 0x1p-16; };
+    step.describe = [in, image](std::size_t i) {
+      const BumpCase& c = (*in)[i];
+      return "pixel (" + std::to_string(i % std::size_t(image.width)) + ", " + std::to_string(i / std::size_t(image.width)) +
+             ")" + (c.dp_du.x < 0.0f ? ", mirrored half" : "") + ": gradient " + text(c.gradient) + ", k " +
+             number(c.options.scale);
+    };
+    step.mistakes = {
+        {"k ignored", [in](std::size_t i) { return bump_model((*in)[i], false, true, false, true); }},
+        {"bumped normal not flipped to the geometric normal's side",
+         [in](std::size_t i) { return bump_model((*in)[i], true, false, false, true); }},
+        {"h_u and h_v swapped", [in](std::size_t i) { return bump_model((*in)[i], true, true, true, true); }},
+        {"bumped normal not normalized", [in](std::size_t i) { return bump_model((*in)[i], true, true, false, false); }},
+    };
+    grading::Verdict verdict = judge_step(step, student, settings);
+    if (!verdict.passed) {
+      std::vector<double> expected;
+      for (std::size_t i = 0; i < in->size(); ++i) {
+        const Values e = step.expected(i);
+        expected.insert(expected.end(), e.begin(), e.end());
+      }
+      verdict.images["expected"] = shaded(expected, image.width, image.height);
+      const auto found = student.numbers.find("result");
+      if (found != student.numbers.end()) verdict.images["student"] = shaded(found->second, image.width, image.height);
+    }
+    return verdict;
+  };
+  return test;
+}
+
 grading::GradedTest triangle_tangent_test(std::string id, std::string title, TangentCases cases) {
   grading::GradedTest test = make_test(std::move(id), "L04.3", std::move(title));
   test.produce = [cases](LabImpl impl, const grading::TestSettings& settings) {

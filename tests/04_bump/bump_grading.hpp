@@ -139,6 +139,19 @@ grading::GradedTest height_gradient_test(std::string id, std::string title, Grad
 // Against the closed form of gradient_sine_cases (and its bound to the analytic derivative).
 grading::GradedTest height_gradient_sine_test(std::string id, std::string title, GradientCases cases);
 grading::GradedTest bumped_normal_test(std::string id, std::string title, BumpCases cases);
+// The bumped normals of a plane under the sine height field h = A sin(w u) sin(w v), one per
+// pixel of a width x height image of uv in [0, 1]^2, the gradient given in closed form; the
+// right half of the image is a mirrored chart (dp_du = -x), where the result must be flipped.
+// Judged against the closed form normalize(-k h_u, -k h_v, 1) (mirrored: (k h_u, -k h_v, 1));
+// a failure shows both as Lambert-shaded images under a grazing light.
+struct SineImage {
+  int width = 96;
+  int height = 64;
+  double amplitude = 0.05;
+  double frequency = 3.0;
+  float k = 2.0f;
+};
+grading::GradedTest bumped_normal_image_test(std::string id, std::string title, SineImage image);
 grading::GradedTest triangle_tangent_test(std::string id, std::string title, TangentCases cases);
 grading::GradedTest decode_normal_map_test(std::string id, std::string title, DecodeCases cases);
 grading::GradedTest displace_vertex_test(std::string id, std::string title, DisplaceCases cases);

@@ -38,6 +38,10 @@ TEXEL_GRADED_TEST(bumped_normal_test("bump.bumped_normal.degenerate",
                                        return bump_degenerate_cases(random);
                                      }));
 
+TEXEL_GRADED_TEST(bumped_normal_image_test("bump.bumped_normal.image_sine",
+                                           "the bumped normals of a plane under a sine height field, half of it a mirrored chart",
+                                           SineImage{}));
+
 // ---- L04.3 triangle_tangent -------------------------------------------------------------------
 TEXEL_GRADED_TEST(triangle_tangent_test("bump.triangle_tangent.hand",
                                         "triangle_tangent on axis-aligned, stretched, sheared and mirrored uv charts",
