@@ -718,8 +718,23 @@ grading::GradedTest height_gradient_sine_test(std::string id, std::string title,
     step.mistakes = gradient_mistakes(inputs);
     grading::Verdict verdict = judge_step(step, student, settings);
     if (verdict.passed) {
-      // Then it also converges: within A w (w du)^2 / 6 of the analytic derivative.
+      // Then it also converges: within A w (w du)^2 / 6 (1 - cos(w du) <= (w du)^2 / 2 bounds
+      // |1 - sin(x)/x| <= x^2 / 6) of the analytic derivative, plus the tolerance.
       const double bound = amplitude * w * (w * du) * (w * du) / 6.0;
+      const std::vector<double>& actual = student.numbers.at("result");
+      double worst = 0.0;
+      for (std::size_t i = 0; i < inputs->cases.size(); ++i) {
+        const dvec2 g = exact(inputs->cases[i].uv);
+        const double allowed = bound + settings.tolerance("tolerance", 1.0) * step.tolerance(i);
+        worst = std::max({worst, std::abs(actual[2 * i] - g.x) / allowed, std::abs(actual[2 * i + 1] - g.y) / allowed});
+      }
+      if (!(worst <= 1.0)) {
+        verdict.passed = false;
+        verdict.fraction = 0.0;
+        verdict.message = "**L04.1 height_gradient**: the central difference is not within A w (w du)^2 / 6 = " +
+                          number(bound) + " of the analytic gradient.\n\nHint: " + std::string(kGradientHint);
+        return verdict;
+      }
       verdict.message += "; within " + number(bound) + " of the analytic gradient (central difference, error O(du^2))";
     }
     return verdict;
