@@ -62,6 +62,19 @@ texel_build_paths(grading_end_to_end_tests
 add_dependencies(grading_end_to_end_tests texel_selftest_judge texel_judge texel)
 gtest_discover_tests(grading_end_to_end_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
                      PROPERTIES LABELS "grading_harness;end_to_end" DISCOVERY_TIMEOUT 60)
+# Two tests listen for the lock the hostile_hidden_peek fixture's hidden runner takes on
+# /usr/bin/env, a file every sandbox shares with the host: run at once by ctest -j, the hidden
+# runner of one would be heard by the visible runners of the other (seen once under load). They
+# share a ctest resource lock, so they never overlap.
+set(lock_script ${CMAKE_CURRENT_BINARY_DIR}/grading_end_to_end_tests_locks.cmake)
+file(WRITE ${lock_script}
+     "foreach(test IN LISTS grading_end_to_end_tests_TESTS)\n"
+     "  if(test MATCHES \"^(GradeSubmission[.]VisibleTestsCannotSeeOrHearTheHiddenOnes|"
+     "GradeBatch[.]NoSubmissionsHiddenTestsRunBesideAnothersVisibleOnes)$\")\n"
+     "    set_tests_properties(\"\${test}\" PROPERTIES RESOURCE_LOCK hidden_peek_flock)\n"
+     "  endif()\n"
+     "endforeach()\n")
+set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${lock_script})
 
 # The slow checks (a full build each; not in grading_harness): the student tree builds and passes
 # every test with its README's test command (./scripts/test.sh, viewer and its Xvfb tests
