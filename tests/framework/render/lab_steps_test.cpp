@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "framework/core/error.hpp"
+#include "framework/labs/lab_registry.hpp"
 #include "framework/mesh/primitives.hpp"
 #include "framework/render/lab_sphere_uvs.hpp"
 #include "framework/render/renderer.hpp"
@@ -46,12 +47,21 @@ TEST(LabSteps, TheLaterChoiceWins) {
 
 TEST(LabSteps, UnknownStepsAreErrorsThatNameThem) {
   LabSelection selection;
-  for (const char* bad : {"L01.9=student", "L04.6=student", "L99.1=student", "l01.1=student"}) {
+  // From the registry, so that no later lab or step makes one of them known: the step after
+  // each lab's last, the first step of the lab after the last, and a marker in lower case.
+  std::vector<std::string> bad_markers{"l01.1"};
+  for (const LabInfo& lab : lab_registry()) {
+    bad_markers.push_back("L" + lab.number + "." + std::to_string(lab.steps.size() + 1));
+  }
+  const int next_lab = std::stoi(lab_registry().back().number) + 1;
+  bad_markers.push_back(std::string("L") + (next_lab < 10 ? "0" : "") + std::to_string(next_lab) + ".1");
+  for (const std::string& marker : bad_markers) {
+    const std::string bad = marker + "=student";
     try {
       apply_lab_choice(selection, bad);
       ADD_FAILURE() << bad << " was accepted";
     } catch (const InputError& error) {
-      EXPECT_NE(std::string(error.what()).find(std::string(bad).substr(0, 5)), std::string::npos) << error.what();
+      EXPECT_NE(std::string(error.what()).find(marker), std::string::npos) << error.what();
     }
   }
   EXPECT_THROW(apply_lab_choice(selection, "L01.1=maybe"), InputError);
