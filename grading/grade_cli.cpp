@@ -14,6 +14,7 @@
 #include <iomanip>
 #include <iostream>
 #include <map>
+#include <mutex>
 #include <sstream>
 #include <thread>
 
@@ -91,7 +92,14 @@ GradeContext make_context(const GradeOptions& options, std::vector<Rubric> rubri
               << std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() << " s\n";
   }
   if (!options.quiet) {
-    context.progress = [](const std::string& line) { std::cerr << "texel grade: " << line << "\n"; };
+    // The sandbox slots' worker threads report at once: each line goes out in one piece, or two
+    // lines can interleave (seen: "texel grade: texel grade: not run: ...").
+    context.progress = [](const std::string& line) {
+      static std::mutex mutex;
+      const std::string text = "texel grade: " + line + "\n";
+      const std::lock_guard<std::mutex> lock(mutex);
+      std::cerr << text << std::flush;
+    };
   }
   return context;
 }
